@@ -52,7 +52,7 @@ Eigen::MatrixXd shell_nfs_stiffness(const std::vector<Eigen::Vector3d>& node_xyz
   // seed §4.2: membrane and bending are independent on the flat element.
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 * n, 6 * n);
   scatter(membrane_stiffness(frame.xy, material, thickness).K, kMembraneDof, K);
-  scatter(plate_stiffness(frame.xy, material, thickness).K, kPlateDof, K);
+  scatter(plate_stiffness(frame.xy, material, thickness), kPlateDof, K);
   const Eigen::MatrixXd T = shell_transformation(frame);
   return T.transpose() * K * T;
 }
@@ -70,7 +70,6 @@ ShellResultants shell_nfs_resultants(const std::vector<Eigen::Vector3d>& node_xy
   const Eigen::VectorXd membrane_dof = gather(local, kMembraneDof);
   const Eigen::VectorXd plate_dof = gather(local, kPlateDof);
   const Condensed membrane = membrane_stiffness(frame.xy, material, thickness);
-  const Condensed plate = plate_stiffness(frame.xy, material, thickness);
 
   auto at = [&](double xi, double eta) {
     // The 5-node functions have a kink along xi = 0: take the mean of both sides there.
@@ -80,7 +79,7 @@ ShellResultants shell_nfs_resultants(const std::vector<Eigen::Vector3d>& node_xy
       const double share = kink ? 0.5 : (side == 1 ? 1.0 : 0.0);
       if (share == 0.0) continue;
       const PlateResultants p =
-          plate_resultants(frame.xy, material, thickness, plate, plate_dof, xi, eta, side);
+          plate_resultants(frame.xy, material, thickness, plate_dof, xi, eta, side);
       r.N += share *
              membrane_forces(frame.xy, material, thickness, membrane, membrane_dof, xi, eta, side);
       r.M += share * p.M;

@@ -1,5 +1,5 @@
-// Mindlin plate with non-conforming rotation modes and substitute shear strains
-// (docs/theory/shell.md §4).
+// Discrete Kirchhoff-Mindlin plate (DKMQ; Katili 1993), extended to the
+// 5-node variable-node element (docs/theory/shell.md §4).
 //
 // Kinematics: u = z beta_x, v = z beta_y with beta_x = theta_y, beta_y = -theta_x;
 // curvatures (beta_x,x, beta_y,y, beta_x,y + beta_y,x); shear (w,x + beta_x, w,y + beta_y).
@@ -13,69 +13,6 @@ namespace guideway {
 
 namespace {
 
-struct PlatePoint {
-  Eigen::MatrixXd Bb;               // 3 x 3n curvatures from nodal (w, theta_x, theta_y)
-  Eigen::Matrix<double, 3, 4> Bbi;  // curvatures from the non-conforming rotation modes
-  Eigen::MatrixXd Bs;               // 2 x 3n substitute shear strains (gamma_xz, gamma_yz)
-  double dA = 0;
-};
-
-// Covariant shear strain gamma_r = w,r + beta . x,r along the natural direction
-// r (0 = xi, 1 = eta) at a tying point, as a row over the nodal DOF.
-Eigen::RowVectorXd covariant_shear(const std::vector<Eigen::Vector2d>& xy, int r, double xi,
-                                   double eta, int side) {
-  const int n = static_cast<int>(xy.size());
-  const ShellShape s = shell_shape(n, xi, eta, side);
-  const Eigen::Vector2d x_r = shell_jacobian(s, xy).row(r).transpose();
-  Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(3 * n);
-  for (int a = 0; a < n; ++a) {
-    g(3 * a) = s.dN(r, a);
-    g(3 * a + 1) = -s.N(a) * x_r.y();  // beta_y = -theta_x
-    g(3 * a + 2) = s.N(a) * x_r.x();   // beta_x = theta_y
-  }
-  return g;
-}
-
-// Bathe & Dvorkin (1985): gamma_xi = (1-eta)/2 gamma_xi(A) + (1+eta)/2 gamma_xi(C),
-// gamma_eta = (1-xi)/2 gamma_eta(D) + (1+xi)/2 gamma_eta(B), tied at the edge
-// midpoints A (0,-1), B (1,0), C (0,1), D (-1,0). On the 5-node element's edge
-// 1-2 the tangential shear is tied at the midpoint of the half-edge the point
-// lies beside, (-1/2,-1) or (1/2,-1), as each of the two neighbouring 4-node
-// elements does on its own edge.
-Eigen::MatrixXd substitute_shear(const std::vector<Eigen::Vector2d>& xy, const Eigen::Matrix2d& J,
-                                 double xi, double eta, int side) {
-  const int n = static_cast<int>(xy.size());
-  const int half = xi > 0 ? 1 : (xi < 0 ? -1 : side);
-  const double xi_a = n == 4 ? 0.0 : 0.5 * half;
-  Eigen::MatrixXd natural(2, 3 * n);
-  natural.row(0) = 0.5 * (1 - eta) * covariant_shear(xy, 0, xi_a, -1, half) +
-                   0.5 * (1 + eta) * covariant_shear(xy, 0, 0, 1, half);
-  natural.row(1) = 0.5 * (1 - xi) * covariant_shear(xy, 1, -1, 0, half) +
-                   0.5 * (1 + xi) * covariant_shear(xy, 1, 1, 0, half);
-  // covariant components: (gamma_xi, gamma_eta) = J (gamma_xz, gamma_yz)
-  return J.inverse() * natural;
-}
-
-PlatePoint plate_point(const std::vector<Eigen::Vector2d>& xy, const Eigen::Matrix2d& mode_mean,
-                       double xi, double eta, int side) {
-  const int n = static_cast<int>(xy.size());
-  const ShellShape shape = shell_shape(n, xi, eta, side);
-  const Eigen::Matrix2d J = shell_jacobian(shape, xy);
-  const Eigen::MatrixXd dN = J.inverse() * shape.dN;
-  PlatePoint p;
-  p.Bb = Eigen::MatrixXd::Zero(3, 3 * n);
-  for (int a = 0; a < n; ++a) {
-    p.Bb(0, 3 * a + 2) = dN(0, a);   // beta_x,x = theta_y,x
-    p.Bb(1, 3 * a + 1) = -dN(1, a);  // beta_y,y = -theta_x,y
-    p.Bb(2, 3 * a + 2) = dN(1, a);   // beta_x,y
-    p.Bb(2, 3 * a + 1) = -dN(0, a);  // beta_y,x
-  }
-  p.Bbi = wilson_strain_operator(wilson_mode_gradient(J, xi, eta, mode_mean));
-  p.Bs = substitute_shear(xy, J, xi, eta, side);
-  p.dA = J.determinant();
-  return p;
-}
-
 Eigen::Matrix3d bending_rigidity(const Material& m, double t) {
   return t * t * t / 12.0 * plane_stress_matrix(m);
 }
@@ -84,35 +21,135 @@ double shear_rigidity(const Material& m, double t) {
   return kShearCorrection * m.shear_modulus() * t;
 }
 
+// What each boundary segment k = (i, j) contributes, as rows over the nodal DOF
+// (w, theta_x, theta_y per node): the tangential rotation increment at its
+// middle and its constant tangential shear strain.
+struct SegmentFields {
+  std::vector<Eigen::Vector2d> tangent;
+  std::vector<Eigen::RowVectorXd> rotation_increment;  // delta beta_s
+  std::vector<Eigen::RowVectorXd> shear;               // gamma_s
+};
+
+// Katili (1993), Part II, Eqs. 17-22, per segment of length L with unit
+// tangent s: the rotation beta_s is quadratic along the segment (bubble times
+// delta beta_s), the shear gamma_s = w,s + beta_s is constant, and the segment
+// is in moment equilibrium like a Timoshenko beam, Q_s = M_s,s:
+//   integral over the segment:  w_j - w_i + L/2 (beta_si + beta_sj) + 2L/3 dbeta = L gamma_s,
+//   equilibrium:                gamma_s = (D / D_s) beta_s,ss = -(2/3) phi dbeta,
+// with phi = 12 D / (D_s L^2) (Katili's 2/(k(1-nu)) (t/L)^2 for an isotropic plate).
+SegmentFields segment_fields(const std::vector<Eigen::Vector2d>& xy, double bending, double shear) {
+  const int n = static_cast<int>(xy.size());
+  SegmentFields f;
+  for (const auto& [i, j] : shell_segments(n)) {
+    const Eigen::Vector2d d = xy[j] - xy[i];
+    const double L = d.norm();
+    const Eigen::Vector2d s = d / L;
+    const double phi = 12 * bending / (shear * L * L);
+    // w_j - w_i + L/2 (beta_si + beta_sj), beta_s = s_x theta_y - s_y theta_x
+    Eigen::RowVectorXd secant = Eigen::RowVectorXd::Zero(3 * n);
+    secant(3 * j) += 1;
+    secant(3 * i) -= 1;
+    for (int a : {i, j}) {
+      secant(3 * a + 1) -= 0.5 * L * s.y();
+      secant(3 * a + 2) += 0.5 * L * s.x();
+    }
+    f.tangent.push_back(s);
+    f.rotation_increment.push_back(-1.5 / (L * (1 + phi)) * secant);
+    f.shear.push_back(phi / (L * (1 + phi)) * secant);
+  }
+  return f;
+}
+
+// Curvatures at a point from the rotations
+// beta = sum_a N_a beta_a + sum_k P_k s_k dbeta_k (Katili 1993, Eq. 12).
+Eigen::MatrixXd curvature_operator(const ShellShape& shape, const Eigen::Matrix2d& J,
+                                   const SegmentFields& segments) {
+  const int n = static_cast<int>(shape.N.size());
+  const Eigen::Matrix2d Jinv = J.inverse();
+  const Eigen::MatrixXd dN = Jinv * shape.dN;
+  const Eigen::MatrixXd dP = Jinv * shape.dP;
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(3, 3 * n);
+  for (int a = 0; a < n; ++a) {
+    B(0, 3 * a + 2) = dN(0, a);   // beta_x,x = theta_y,x
+    B(1, 3 * a + 1) = -dN(1, a);  // beta_y,y = -theta_x,y
+    B(2, 3 * a + 2) = dN(1, a);   // beta_x,y
+    B(2, 3 * a + 1) = -dN(0, a);  // beta_y,x
+  }
+  for (std::size_t k = 0; k < segments.tangent.size(); ++k) {
+    const Eigen::Vector2d& s = segments.tangent[k];
+    const Eigen::RowVectorXd& db = segments.rotation_increment[k];
+    B.row(0) += dP(0, k) * s.x() * db;
+    B.row(1) += dP(1, k) * s.y() * db;
+    B.row(2) += (dP(1, k) * s.x() + dP(0, k) * s.y()) * db;
+  }
+  return B;
+}
+
+// Covariant component of the constant shear of segment k along the natural
+// direction r, taken at the segment's middle (xi, eta).
+Eigen::RowVectorXd covariant_segment_shear(const std::vector<Eigen::Vector2d>& xy,
+                                           const SegmentFields& segments, int k, int r, double xi,
+                                           double eta, int side) {
+  const ShellShape shape = shell_shape(static_cast<int>(xy.size()), xi, eta, side);
+  const Eigen::Vector2d x_r = shell_jacobian(shape, xy).row(r).transpose();
+  return segments.tangent[k].dot(x_r) * segments.shear[k];
+}
+
+// Assumed shear field (Katili 1993, Eq. 24, as MITC4, Bathe & Dvorkin 1985):
+// gamma_xi = (1-eta)/2 gamma_xi(edge 1-2) + (1+eta)/2 gamma_xi(edge 3-4),
+// gamma_eta = (1-xi)/2 gamma_eta(edge 4-1) + (1+xi)/2 gamma_eta(edge 2-3),
+// (gamma_xz, gamma_yz) = J^-1 (gamma_xi, gamma_eta). On the 5-node element's
+// edge 1-2 the half-edge the point lies beside gives gamma_xi, as each of the
+// two neighbouring 4-node elements does on its own edge.
+Eigen::MatrixXd shear_operator(const std::vector<Eigen::Vector2d>& xy, const Eigen::Matrix2d& J,
+                               const SegmentFields& segments, double xi, double eta, int side) {
+  const int n = static_cast<int>(xy.size());
+  const int half = xi > 0 ? 1 : (xi < 0 ? -1 : side);
+  const int bottom = n == 4 ? 0 : (half < 0 ? 0 : 1);
+  const double bottom_xi = n == 4 ? 0.0 : 0.5 * half;
+  const int right = n - 3, top = n - 2, left = n - 1;
+  Eigen::MatrixXd natural(2, 3 * n);
+  natural.row(0) =
+      0.5 * (1 - eta) * covariant_segment_shear(xy, segments, bottom, 0, bottom_xi, -1, half) +
+      0.5 * (1 + eta) * covariant_segment_shear(xy, segments, top, 0, 0, 1, half);
+  natural.row(1) = 0.5 * (1 - xi) * covariant_segment_shear(xy, segments, left, 1, -1, 0, half) +
+                   0.5 * (1 + xi) * covariant_segment_shear(xy, segments, right, 1, 1, 0, half);
+  return J.inverse() * natural;
+}
+
 }  // namespace
 
-Condensed plate_stiffness(const std::vector<Eigen::Vector2d>& xy, const Material& material,
-                          double thickness) {
+Eigen::MatrixXd plate_stiffness(const std::vector<Eigen::Vector2d>& xy, const Material& material,
+                                double thickness) {
   const int n = static_cast<int>(xy.size());
   const Eigen::Matrix3d Db = bending_rigidity(material, thickness);
   const double Ds = shear_rigidity(material, thickness);
-  const Eigen::Matrix2d mode_mean = wilson_mode_mean_gradient(xy);
-  Eigen::MatrixXd Kcc = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-  Eigen::MatrixXd Kca = Eigen::MatrixXd::Zero(3 * n, 4);
-  Eigen::MatrixXd Kaa = Eigen::MatrixXd::Zero(4, 4);
-  // 2x2 Gauss integrates bending and substitute shear of a parallelogram exactly.
+  const SegmentFields segments = segment_fields(xy, Db(0, 0), Ds);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  // 2x2 Gauss (on each half of the 5-node element), as Katili.
   for (const ParentPoint& q : shell_quadrature(n, 2)) {
-    const PlatePoint p = plate_point(xy, mode_mean, q.xi, q.eta, 1);
-    const double w = p.dA * q.weight;
-    Kcc += w * (p.Bb.transpose() * Db * p.Bb + Ds * p.Bs.transpose() * p.Bs);
-    Kca += w * p.Bb.transpose() * Db * p.Bbi;
-    Kaa += w * p.Bbi.transpose() * Db * p.Bbi;
+    const ShellShape shape = shell_shape(n, q.xi, q.eta);
+    const Eigen::Matrix2d J = shell_jacobian(shape, xy);
+    const Eigen::MatrixXd Bb = curvature_operator(shape, J, segments);
+    const Eigen::MatrixXd Bs = shear_operator(xy, J, segments, q.xi, q.eta, 1);
+    const double w = J.determinant() * q.weight;
+    K += w * (Bb.transpose() * Db * Bb + Ds * Bs.transpose() * Bs);
   }
-  return condense_internal(Kcc, Kca, Kaa);
+  return K;
 }
 
 PlateResultants plate_resultants(const std::vector<Eigen::Vector2d>& xy, const Material& material,
-                                 double thickness, const Condensed& plate,
-                                 const Eigen::VectorXd& nodal, double xi, double eta, int side) {
-  const PlatePoint p = plate_point(xy, wilson_mode_mean_gradient(xy), xi, eta, side);
+                                 double thickness, const Eigen::VectorXd& nodal, double xi,
+                                 double eta, int side) {
+  const int n = static_cast<int>(xy.size());
+  const Eigen::Matrix3d Db = bending_rigidity(material, thickness);
+  const double Ds = shear_rigidity(material, thickness);
+  const SegmentFields segments = segment_fields(xy, Db(0, 0), Ds);
+  const ShellShape shape = shell_shape(n, xi, eta, side);
+  const Eigen::Matrix2d J = shell_jacobian(shape, xy);
   PlateResultants r;
-  r.M = bending_rigidity(material, thickness) * (p.Bb * nodal + p.Bbi * (plate.recover * nodal));
-  r.Q = shear_rigidity(material, thickness) * (p.Bs * nodal);
+  r.M = Db * (curvature_operator(shape, J, segments) * nodal);
+  r.Q = Ds * (shear_operator(xy, J, segments, xi, eta, side) * nodal);
   return r;
 }
 

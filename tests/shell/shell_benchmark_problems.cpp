@@ -59,7 +59,7 @@ double pinched_cylinder_deflection(int n) {
   add_point_load(model, grid_node(n, 0, 0), {0, 0, -0.25});  // a quarter of P on the octant
   for (int k = 0; k <= n; ++k) {
     fix(model, grid_node(n, 0, k), {ux, ry, rz});  // symmetry x = 0
-    fix(model, grid_node(n, n, k), {uy, uz});      // diaphragm
+    fix(model, grid_node(n, n, k), {uy, uz, rx});  // diaphragm
     fix(model, grid_node(n, k, 0), {uy, rx, rz});  // symmetry y = 0
     fix(model, grid_node(n, k, n), {uz, rx, ry});  // symmetry z = 0
   }
@@ -111,6 +111,23 @@ double ss_plate_deflection_ratio(int n, double span_over_thickness) {
   const double D = material.E * t * t * t / (12 * (1 - material.nu * material.nu));
   const double kirchhoff = ss_plate_centre_coefficient() * std::pow(a, 4) / D;
   return -static_displacement(model, grid_node(n, n, n), uz) / kirchhoff;
+}
+
+double timoshenko_strip_deflection_ratio(int nx, double thickness) {
+  const double L = 1, b = 0.2, P = 1;
+  const Material material{"strip", 1e7, 0.0, 0.0};
+  Model model = shell_grid_model(
+      nx, 2, [&](double s, double r) { return Eigen::Vector3d(L * s, b * r, 0); }, material,
+      thickness);
+  for (int j = 0; j <= 2; ++j) {
+    for (int i = 0; i <= nx; ++i) fix(model, grid_node(nx, i, j), {ux, uy, rz});  // bending only
+    fix(model, grid_node(nx, 0, j), {uz, rx, ry});
+    add_point_load(model, grid_node(nx, nx, j), {0, 0, -P * (j == 1 ? 0.5 : 0.25)});
+  }
+  const double I = b * std::pow(thickness, 3) / 12;
+  const double timoshenko = P * std::pow(L, 3) / (3 * material.E * I) +
+                            P * L / (5.0 / 6.0 * material.shear_modulus() * b * thickness);
+  return -static_displacement(model, grid_node(nx, nx, 1), uz) / timoshenko;
 }
 
 FrequencyComparison ss_plate_frequencies(int n, double a, double b, int count) {

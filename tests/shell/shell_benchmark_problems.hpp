@@ -33,6 +33,12 @@ double ss_plate_deflection_ratio(int n, double span_over_thickness);
 // The Kirchhoff series: w_centre = alpha q a^4 / D with alpha = 0.00406235.
 double ss_plate_centre_coefficient();
 
+// Cantilever plate strip (L = 1, b = 0.2, E = 1e7, nu = 0) clamped at x = 0
+// under a tip shear P = 1 spread over the tip nodes, on nx x 2 elements of
+// thickness t: tip deflection divided by Timoshenko's beam solution
+// P L^3 / (3 E I) + P L / (k G b t), k = 5/6.
+double timoshenko_strip_deflection_ratio(int nx, double thickness);
+
 // Lowest `count` natural frequencies (rad/s) of a simply supported a x b plate
 // on an n x n mesh with HRZ-lumped mass, and the closed form (Leissa 1969)
 // omega_mn = pi^2 (m^2/a^2 + n^2/b^2) sqrt(D / (rho t)), ascending.

@@ -1,9 +1,11 @@
-// Plate-bending part of the NFS flat shell: Mindlin-Reissner plate whose
-// curvatures are enriched with Wilson's non-conforming rotation modes (direct
-// modification, condensed), and whose transverse shear strains are substitute
-// (assumed natural) strains tied at edge midpoints (Bathe & Dvorkin 1985;
-// for the 5-node element at the midpoints of the two half-edges), which keeps
-// the element free of shear locking in the thin limit.
+// Plate-bending part of the NFS flat shell: the Discrete Kirchhoff-Mindlin
+// quadrilateral (DKMQ; Katili 1993), a Reissner-Mindlin plate whose rotations
+// are enriched along every boundary segment with a quadratic tangential term
+// tied to w and the nodal rotations by the segment's Timoshenko-beam
+// equilibrium, and whose transverse shear is the assumed field of the
+// constant segment shears (MITC4 interpolation). It is the Kirchhoff DKQ
+// element in the thin limit (no shear locking) and extends to the 5-node
+// variable-node element segment by segment.
 // Local DOF per node: w, theta_x, theta_y (rotations about the local axes).
 #pragma once
 
@@ -19,10 +21,9 @@ namespace guideway {
 // Shear correction factor of the Reissner-Mindlin plate.
 inline constexpr double kShearCorrection = 5.0 / 6.0;
 
-// Condensed plate stiffness (3n x 3n); `recover` gives the four non-conforming
-// rotation parameters from the nodal DOF.
-Condensed plate_stiffness(const std::vector<Eigen::Vector2d>& xy, const Material& material,
-                          double thickness);
+// Plate stiffness (3n x 3n) on the nodal DOF.
+Eigen::MatrixXd plate_stiffness(const std::vector<Eigen::Vector2d>& xy, const Material& material,
+                                double thickness);
 
 struct PlateResultants {
   Eigen::Vector3d M{0, 0, 0};  // M_x, M_y, M_xy per unit length
@@ -31,7 +32,7 @@ struct PlateResultants {
 
 // Moments and shear forces at (xi, eta) from the nodal DOF.
 PlateResultants plate_resultants(const std::vector<Eigen::Vector2d>& xy, const Material& material,
-                                 double thickness, const Condensed& plate,
-                                 const Eigen::VectorXd& nodal, double xi, double eta, int side);
+                                 double thickness, const Eigen::VectorXd& nodal, double xi,
+                                 double eta, int side);
 
 }  // namespace guideway

@@ -1,9 +1,9 @@
 // Interpolation on the flat shell element's parent square: the bilinear 4-node
 // functions, Gupta's 5-node transition functions (one mid-side node on edge
 // 1-2), the quadratic bubbles of the boundary segments (for the drilling
-// membrane), the Wilson non-conforming modes corrected by the direct
-// modification method, and the quadrature rules. Everything here works in the
-// element's flat local (x, y) plane.
+// membrane and the plate's rotation enrichment), the Wilson non-conforming
+// modes corrected by the direct modification method, and the quadrature rules.
+// Everything here works in the element's flat local (x, y) plane.
 #pragma once
 
 #include <array>
@@ -56,7 +56,7 @@ Eigen::Matrix2d wilson_mode_natural_derivatives(double xi, double eta);
 // Direct modification of the non-conforming modes (Choi et al. 2001): the
 // element-average of their Cartesian derivatives, which is subtracted at every
 // point so that the integral of every non-conforming strain over the element
-// vanishes and constant-strain (and constant-curvature) states are passed exactly.
+// vanishes and constant-strain states are passed exactly.
 Eigen::Matrix2d wilson_mode_mean_gradient(const std::vector<Eigen::Vector2d>& xy);
 
 // Corrected Cartesian derivatives at (xi, eta): column k holds
