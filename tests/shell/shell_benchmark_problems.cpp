@@ -94,6 +94,15 @@ double ss_plate_centre_coefficient() {
   return 16 / std::pow(pi, 6) * sum;
 }
 
+double unit_square_poisson_centre() {
+  // u = 16 / pi^4 sum_{m,n odd} (-1)^((m+n)/2 - 1) / (m n (m^2 + n^2)) at the centre.
+  double sum = 0;
+  for (int m = 1; m < 4000; m += 2)
+    for (int k = 1; k < 4000; k += 2)
+      sum += (((m + k) / 2 - 1) % 2 == 0 ? 1.0 : -1.0) / (double(m) * k * (m * m + k * k));
+  return 16 / std::pow(pi, 4) * sum;
+}
+
 double ss_plate_deflection_ratio(int n, double span_over_thickness) {
   const double a = 1, t = a / span_over_thickness;
   const Material material{"plate", 1e7, 0.3, 0.0};

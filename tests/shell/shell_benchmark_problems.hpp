@@ -32,6 +32,10 @@ double cook_membrane_deflection(int n);
 double ss_plate_deflection_ratio(int n, double span_over_thickness);
 // The Kirchhoff series: w_centre = alpha q a^4 / D with alpha = 0.00406235.
 double ss_plate_centre_coefficient();
+// The centre value of u with laplacian(u) = -1 on the unit square, u = 0 on its
+// edges (0.0736713; the Marcus moment sum M = (M_x + M_y)/(1 + nu) of the
+// Kirchhoff plate is this times q a^2).
+double unit_square_poisson_centre();
 
 // Cantilever plate strip (L = 1, b = 0.2, E = 1e7, nu = 0) clamped at x = 0
 // under a tip shear P = 1 spread over the tip nodes, on nx x 2 elements of

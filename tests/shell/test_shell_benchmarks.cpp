@@ -52,7 +52,22 @@ TEST(ShellBenchmarks, SimplySupportedPlateUnderUniformLoadMatchesTimoshenko) {
   EXPECT_NEAR(ss_plate_deflection_ratio(16, 1e3), 1.0, 0.01);
 }
 
-// Thin limit: the substitute shear strains keep the element free of locking.
+// Thick plate: for a simply supported (hard) polygonal plate the Mindlin
+// deflection is the Kirchhoff one plus the Marcus moment over the shear
+// rigidity, w_M = w_K + M_K / (k G t) (Wang, Reddy & Lee 2000, Shear
+// Deformable Beams and Plates, the Kirchhoff-Mindlin relationships for
+// simply supported polygonal plates), so at a/t = 10 the centre deflection is
+// 1 + (M_K / q a^2) / alpha * D / (k G t a^2) times Kirchhoff's: 1.05181.
+TEST(ShellBenchmarks, ThickSimplySupportedPlateMatchesTheMindlinRelation) {
+  EXPECT_NEAR(unit_square_poisson_centre(), 0.0736713, 1e-7);
+  const double nu = 0.3, k = 5.0 / 6.0, t_over_a = 0.1;
+  const double D_over_kGt_a2 = t_over_a * t_over_a / (6 * k * (1 - nu));
+  const double mindlin =
+      1 + unit_square_poisson_centre() / ss_plate_centre_coefficient() * D_over_kGt_a2;
+  EXPECT_NEAR(ss_plate_deflection_ratio(16, 10) / mindlin, 1.0, 1e-3);
+}
+
+// Thin limit: the DKMQ is the DKQ element there, free of locking.
 TEST(ShellBenchmarks, PlateDoesNotLockDownToSpanOverThicknessTenThousand) {
   for (double ratio : {1e2, 1e3, 1e4})
     EXPECT_NEAR(ss_plate_deflection_ratio(16, ratio), 1.0, 0.01) << "span/thickness " << ratio;
