@@ -23,14 +23,17 @@ double shear_rigidity(const Material& m, double t) {
 
 // What each boundary segment k = (i, j) contributes, as rows over the nodal DOF
 // (w, theta_x, theta_y per node): the tangential rotation increment at its
-// middle and its constant tangential shear strain.
+// middle and its constant tangential shear strain (as a covariant component).
 struct SegmentFields {
   std::vector<Eigen::Vector2d> tangent;
   std::vector<Eigen::RowVectorXd> rotation_increment;  // delta beta_s
-  std::vector<Eigen::RowVectorXd> shear;               // gamma_s
+  // Covariant component of gamma_s along the natural direction the segment
+  // runs in: gamma_r = (s . x,r) gamma_s, with s . x,r = L / (r_j - r_i)
+  // because the map is linear along a straight segment.
+  std::vector<Eigen::RowVectorXd> covariant_shear;
 };
 
-// Katili (1993), Part II, Eqs. 17-22, per segment of length L with unit
+// Katili (1993, Part II), per segment of length L with unit
 // tangent s: the rotation beta_s is quadratic along the segment (bubble times
 // delta beta_s), the shear gamma_s = w,s + beta_s is constant, and the segment
 // is in moment equilibrium like a Timoshenko beam, Q_s = M_s,s:
@@ -42,6 +45,8 @@ SegmentFields segment_fields(const std::vector<Eigen::Vector2d>& xy, double bend
   SegmentFields f;
   for (const auto& [i, j] : shell_segments(n)) {
     const Eigen::Vector2d d = xy[j] - xy[i];
+    const Eigen::Vector2d natural_step = shell_node_natural(n, j) - shell_node_natural(n, i);
+    const double run = natural_step.x() != 0 ? natural_step.x() : natural_step.y();
     const double L = d.norm();
     const Eigen::Vector2d s = d / L;
     const double phi = 12 * bending / (shear * L * L);
@@ -55,13 +60,14 @@ SegmentFields segment_fields(const std::vector<Eigen::Vector2d>& xy, double bend
     }
     f.tangent.push_back(s);
     f.rotation_increment.push_back(-1.5 / (L * (1 + phi)) * secant);
-    f.shear.push_back(phi / (L * (1 + phi)) * secant);
+    // gamma_s = phi / (L (1 + phi)) * secant, times s . x,r = L / run
+    f.covariant_shear.push_back(phi / (run * (1 + phi)) * secant);
   }
   return f;
 }
 
 // Curvatures at a point from the rotations
-// beta = sum_a N_a beta_a + sum_k P_k s_k dbeta_k (Katili 1993, Eq. 12).
+// beta = sum_a N_a beta_a + sum_k P_k s_k dbeta_k (Katili 1993, Part II).
 Eigen::MatrixXd curvature_operator(const ShellShape& shape, const Eigen::Matrix2d& J,
                                    const SegmentFields& segments) {
   const int n = static_cast<int>(shape.N.size());
@@ -85,35 +91,23 @@ Eigen::MatrixXd curvature_operator(const ShellShape& shape, const Eigen::Matrix2
   return B;
 }
 
-// Covariant component of the constant shear of segment k along the natural
-// direction r, taken at the segment's middle (xi, eta).
-Eigen::RowVectorXd covariant_segment_shear(const std::vector<Eigen::Vector2d>& xy,
-                                           const SegmentFields& segments, int k, int r, double xi,
-                                           double eta, int side) {
-  const ShellShape shape = shell_shape(static_cast<int>(xy.size()), xi, eta, side);
-  const Eigen::Vector2d x_r = shell_jacobian(shape, xy).row(r).transpose();
-  return segments.tangent[k].dot(x_r) * segments.shear[k];
-}
-
-// Assumed shear field (Katili 1993, Eq. 24, as MITC4, Bathe & Dvorkin 1985):
+// Assumed shear field (Katili 1993, Part II; the MITC4 interpolation of
+// Bathe & Dvorkin 1985):
 // gamma_xi = (1-eta)/2 gamma_xi(edge 1-2) + (1+eta)/2 gamma_xi(edge 3-4),
 // gamma_eta = (1-xi)/2 gamma_eta(edge 4-1) + (1+xi)/2 gamma_eta(edge 2-3),
 // (gamma_xz, gamma_yz) = J^-1 (gamma_xi, gamma_eta). On the 5-node element's
 // edge 1-2 the half-edge the point lies beside gives gamma_xi, as each of the
 // two neighbouring 4-node elements does on its own edge.
-Eigen::MatrixXd shear_operator(const std::vector<Eigen::Vector2d>& xy, const Eigen::Matrix2d& J,
+Eigen::MatrixXd shear_operator(int node_count, const Eigen::Matrix2d& J,
                                const SegmentFields& segments, double xi, double eta, int side) {
-  const int n = static_cast<int>(xy.size());
+  const int n = node_count;
   const int half = xi > 0 ? 1 : (xi < 0 ? -1 : side);
   const int bottom = n == 4 ? 0 : (half < 0 ? 0 : 1);
-  const double bottom_xi = n == 4 ? 0.0 : 0.5 * half;
   const int right = n - 3, top = n - 2, left = n - 1;
+  const auto& g = segments.covariant_shear;
   Eigen::MatrixXd natural(2, 3 * n);
-  natural.row(0) =
-      0.5 * (1 - eta) * covariant_segment_shear(xy, segments, bottom, 0, bottom_xi, -1, half) +
-      0.5 * (1 + eta) * covariant_segment_shear(xy, segments, top, 0, 0, 1, half);
-  natural.row(1) = 0.5 * (1 - xi) * covariant_segment_shear(xy, segments, left, 1, -1, 0, half) +
-                   0.5 * (1 + xi) * covariant_segment_shear(xy, segments, right, 1, 1, 0, half);
+  natural.row(0) = 0.5 * (1 - eta) * g[bottom] + 0.5 * (1 + eta) * g[top];
+  natural.row(1) = 0.5 * (1 - xi) * g[left] + 0.5 * (1 + xi) * g[right];
   return J.inverse() * natural;
 }
 
@@ -131,7 +125,7 @@ Eigen::MatrixXd plate_stiffness(const std::vector<Eigen::Vector2d>& xy, const Ma
     const ShellShape shape = shell_shape(n, q.xi, q.eta);
     const Eigen::Matrix2d J = shell_jacobian(shape, xy);
     const Eigen::MatrixXd Bb = curvature_operator(shape, J, segments);
-    const Eigen::MatrixXd Bs = shear_operator(xy, J, segments, q.xi, q.eta, 1);
+    const Eigen::MatrixXd Bs = shear_operator(n, J, segments, q.xi, q.eta, 1);
     const double w = J.determinant() * q.weight;
     K += w * (Bb.transpose() * Db * Bb + Ds * Bs.transpose() * Bs);
   }
@@ -149,7 +143,7 @@ PlateResultants plate_resultants(const std::vector<Eigen::Vector2d>& xy, const M
   const Eigen::Matrix2d J = shell_jacobian(shape, xy);
   PlateResultants r;
   r.M = Db * (curvature_operator(shape, J, segments) * nodal);
-  r.Q = Ds * (shear_operator(xy, J, segments, xi, eta, side) * nodal);
+  r.Q = Ds * (shear_operator(n, J, segments, xi, eta, side) * nodal);
   return r;
 }
 
