@@ -1,5 +1,5 @@
 // guideway static CASE.toml --out DIR: linear static analysis under the
-// case's nodal loads.
+// case's nodal loads; for models with shells also their stress resultants.
 #include <fmt/format.h>
 
 #include "commands.hpp"
@@ -8,6 +8,7 @@
 #include "guideway/io/csv_table.hpp"
 #include "guideway/io/json_file.hpp"
 #include "guideway/io/results_folder.hpp"
+#include "guideway/results/shell_resultant_field.hpp"
 
 namespace guideway::cli {
 
@@ -46,10 +47,18 @@ void run_static(const StaticOptions& options) {
   summary["max_displacement_node"] = largest_node;
   write_json(folder.file("summary.json"), summary);
   table.close();  // complete on disk before the folder is moved into place
+  if (!model.shells.empty()) {
+    const std::vector<ShellResultants> resultants =
+        model_shell_resultants(model, result.nodal_displacements);
+    write_shell_resultants_csv(folder.file("shell_resultants.csv"), model, resultants);
+    write_shell_resultants_vtu(folder.file("shell_resultants.vtu"), model,
+                               result.nodal_displacements, resultants);
+  }
   folder.commit();
   fmt::print("static: {} free DOF, largest displacement {:.6e} m at node {}\n",
              system.dofs.free_count, largest, largest_node);
-  fmt::print("wrote {}/displacements.csv and summary.json\n", options.out);
+  fmt::print("wrote {}/displacements.csv{} and summary.json\n", options.out,
+             model.shells.empty() ? "" : ", shell_resultants.csv, shell_resultants.vtu");
 }
 
 }  // namespace
@@ -58,7 +67,7 @@ void register_static_command(CLI::App& app) {
   auto options = std::make_shared<StaticOptions>();
   CLI::App* command = app.add_subcommand(
       "static",
-      "Linear static analysis under the case's nodal loads.\n"
+      "Linear static analysis under the case's nodal loads (shells: also N, M, Q).\n"
       "Example: guideway static examples/portal_frame.toml --out results/static");
   command->add_option("case", options->case_path, "case file (TOML)")->required();
   command->add_option("--out", options->out, "results folder")->capture_default_str();

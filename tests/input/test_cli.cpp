@@ -108,6 +108,27 @@ TEST_F(Cli, StaticWritesDisplacementsAndSummary) {
   EXPECT_TRUE(node == 2 || node == 3) << node;
 }
 
+TEST_F(Cli, StaticWritesShellResultantsForModelsWithShells) {
+  const fs::path plate = dir_ / "plate.toml";
+  std::ofstream(plate) << R"(
+materials = [{ name = "c", E = 3.1e10, nu = 0.2, rho = 2500 }]
+nodes = [[1, 0, 0, 0], [2, 1, 0, 0], [3, 2, 0, 0], [4, 0, 1, 0], [5, 1, 1, 0], [6, 2, 1, 0]]
+shells = [{ material = "c", t = 0.2, conn = [[1, 2, 5, 4], [2, 3, 6, 5]] }]
+supports = [{ nodes = [1, 4], fix = ["ux", "uy", "uz", "rx", "ry", "rz"] }]
+loads = [{ node = 3, f = [0, 0, -1000, 0, 0, 0] }, { node = 6, f = [0, 0, -1000, 0, 0, 0] }]
+)";
+  const fs::path out = dir_ / "static";
+  const CommandResult r = run("static " + plate.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("shell_resultants.csv"), std::string::npos) << r.output;
+  EXPECT_EQ(line_count(read(out / "shell_resultants.csv")), 1 + 2 * 5);
+  EXPECT_TRUE(fs::exists(out / "shell_resultants.vtu"));
+  // The portal frame has no shells: no resultant files.
+  const fs::path frame = dir_ / "frame";
+  ASSERT_EQ(run("static " + kExample + " --out " + frame.string()).status, 0);
+  EXPECT_FALSE(fs::exists(frame / "shell_resultants.csv"));
+}
+
 TEST_F(Cli, RefusesToReplaceANonEmptyOutWithoutForce) {
   const fs::path out = dir_ / "busy";
   fs::create_directories(out);

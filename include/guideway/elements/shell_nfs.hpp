@@ -1,9 +1,10 @@
 // Non-conforming flat shell (NFS) elements of the deck (seed §4.2; Choi et al.
 // 2001): 4-node quadrilateral, and the 5-node variable-node element with one
 // mid-side node for mesh transitions. Six DOF per node (ux uy uz rx ry rz,
-// global axes) including the drilling rotation; membrane and plate bending are
-// formed independently on the element's mean plane, non-conforming modes are
-// condensed, and rigid links join the flat element to warped nodes.
+// global axes) including the drilling rotation; membrane (with condensed
+// non-conforming modes) and plate bending (DKMQ) are formed independently on
+// the element's mean plane, and rigid links join the flat element to warped
+// nodes.
 //
 // Node order: 4 corners in cyclic order (the local normal e3 follows by the
 // right-hand rule), or 4 corners followed by the mid-side node, which lies on
