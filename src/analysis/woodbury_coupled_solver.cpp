@@ -44,8 +44,8 @@ class WoodburyCoupledSolver final : public CoupledSolver {
     for (std::size_t p = 0; p < reachable_.size(); ++p)
       position_[reachable_[p]] = static_cast<int>(p);
     columns_.clear();
-    vehicle_ = vehicle_effective.rows() > 0 ? Eigen::LLT<Eigen::MatrixXd>(vehicle_effective)
-                                            : Eigen::LLT<Eigen::MatrixXd>();
+    // A structure without a vehicle (moving loads only) has nothing to factor.
+    if (vehicle_effective.rows() > 0) vehicle_.compute(vehicle_effective);
     if (vehicle_effective.rows() > 0 && vehicle_.info() != Eigen::Success)
       throw std::runtime_error(
           "direct: the vehicle's effective stiffness is not positive definite");
