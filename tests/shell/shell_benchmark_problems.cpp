@@ -94,6 +94,51 @@ double ss_plate_centre_coefficient() {
   return 16 / std::pow(pi, 6) * sum;
 }
 
+double ss_plate_transition_deflection_ratio(int n, double span_over_thickness) {
+  const double a = 1, t = a / span_over_thickness, half = 0.5 * a, join = 0.25 * a;
+  const Material material{"plate", 1e7, 0.3, 0.0};
+  Model model;
+  model.materials.push_back(material);
+  // Fine nodes (i, j), i = 0..n on [0, join], j = 0..2n; coarse nodes (i, j),
+  // i = 1..n on (join, half], j = 0..n. The coarse column i = 0 is the fine
+  // column i = n, every second node.
+  auto fine = [&](int i, int j) { return i * (2 * n + 1) + j; };
+  const int coarse_base = (n + 1) * (2 * n + 1);
+  auto coarse = [&](int i, int j) {
+    return i == 0 ? fine(n, 2 * j) : coarse_base + (i - 1) * (n + 1) + j;
+  };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= 2 * n; ++j)
+      model.add_node(fine(i, j) + 1, {join * i / n, half * j / (2 * n), 0});
+  for (int i = 1; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      model.add_node(coarse(i, j) + 1, {join + (half - join) * i / n, half * j / n, 0});
+  auto add_shell = [&](std::vector<int> nodes) {
+    model.shells.push_back({static_cast<int>(model.shells.size()) + 1, std::move(nodes), 0, t});
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 2 * n; ++j)
+      add_shell({fine(i, j), fine(i + 1, j), fine(i + 1, j + 1), fine(i, j + 1)});
+  for (int j = 0; j < n; ++j)  // refined edge x = join first: top-left, bottom-left, ...
+    add_shell({coarse(0, j + 1), coarse(0, j), coarse(1, j), coarse(1, j + 1), fine(n, 2 * j + 1)});
+  for (int i = 1; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      add_shell({coarse(i, j), coarse(i + 1, j), coarse(i + 1, j + 1), coarse(i, j + 1)});
+  add_uniform_load(model, {0, 0, -1.0});
+  for (std::size_t k = 0; k < model.nodes.size(); ++k) {
+    const Eigen::Vector3d& x = model.nodes[k].x;
+    const int node = static_cast<int>(k);
+    fix(model, node, {ux, uy, rz});              // bending only
+    if (x.x() == 0) fix(model, node, {uz, rx});  // hard simple support
+    if (x.y() == 0) fix(model, node, {uz, ry});
+    if (std::abs(x.x() - half) < 1e-12) fix(model, node, {ry});  // symmetry
+    if (std::abs(x.y() - half) < 1e-12) fix(model, node, {rx});
+  }
+  const double D = material.E * t * t * t / (12 * (1 - material.nu * material.nu));
+  const double kirchhoff = ss_plate_centre_coefficient() * std::pow(a, 4) / D;
+  return -static_displacement(model, coarse(n, n), uz) / kirchhoff;
+}
+
 double unit_square_poisson_centre() {
   // u = 16 / pi^4 sum_{m,n odd} (-1)^((m+n)/2 - 1) / (m n (m^2 + n^2)) at the centre.
   double sum = 0;

@@ -30,6 +30,10 @@ double cook_membrane_deflection(int n);
 // a quarter on n x n elements: centre deflection divided by Timoshenko &
 // Woinowsky-Krieger's Kirchhoff series (§30).
 double ss_plate_deflection_ratio(int n, double span_over_thickness);
+// The same quarter plate meshed with a fine half (x < a/4: n x 2n elements) and
+// a coarse half (n x n), joined by a column of 5-node transition elements whose
+// mid-side nodes are the fine half's extra nodes on x = a/4.
+double ss_plate_transition_deflection_ratio(int n, double span_over_thickness);
 // The Kirchhoff series: w_centre = alpha q a^4 / D with alpha = 0.00406235.
 double ss_plate_centre_coefficient();
 // The centre value of u with laplacian(u) = -1 on the unit square, u = 0 on its

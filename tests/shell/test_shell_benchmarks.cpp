@@ -67,6 +67,21 @@ TEST(ShellBenchmarks, ThickSimplySupportedPlateMatchesTheMindlinRelation) {
   EXPECT_NEAR(ss_plate_deflection_ratio(16, 10) / mindlin, 1.0, 1e-3);
 }
 
+// The 5-node transition elements in bending: a quarter plate with a fine and a
+// coarse half joined by a column of them converges to Timoshenko's series at
+// second order (measured 0.99674, 0.99909, 0.99976 for n = 4, 8, 16) and
+// agrees with the uniform mesh for a thick plate.
+TEST(ShellBenchmarks, TransitionMeshPlateConvergesToTimoshenko) {
+  const double e4 = 1 - ss_plate_transition_deflection_ratio(4, 1e3);
+  const double e8 = 1 - ss_plate_transition_deflection_ratio(8, 1e3);
+  EXPECT_GT(e8, 0);
+  EXPECT_LT(e8, 1e-3);
+  EXPECT_GT(e4 / e8, 3.0);  // O(h^2)
+  EXPECT_LT(e4 / e8, 4.5);
+  EXPECT_NEAR(ss_plate_transition_deflection_ratio(8, 10) / ss_plate_deflection_ratio(16, 10), 1.0,
+              1e-3);
+}
+
 // Thin limit: the DKMQ is the DKQ element there, free of locking.
 TEST(ShellBenchmarks, PlateDoesNotLockDownToSpanOverThicknessTenThousand) {
   for (double ratio : {1e2, 1e3, 1e4})
