@@ -5,16 +5,17 @@ namespace guideway {
 DampingForceHistory::DampingForceHistory(const StructureBlock& block, const NewmarkBeta& newmark)
     : block_(block), newmark_(newmark) {}
 
-Eigen::VectorXd DampingForceHistory::other_product(const Eigen::VectorXd& x) const {
-  if (block_.C_other.nonZeros() == 0) return Eigen::VectorXd::Zero(x.size());
-  return block_.C_other * x;
-}
-
 void DampingForceHistory::start(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                 const Eigen::VectorXd& a) {
-  Cq_ = block_.C * q;
-  Cv_ = block_.C * v;
-  Ca_ = block_.C * a;
+  // One pass over C for the three products: C has K's non-zeros, megabytes
+  // that would otherwise stream through the cache three times.
+  using ThreeColumns = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  ThreeColumns state(q.size(), 3);
+  state << q, v, a;
+  const ThreeColumns products = block_.C * state;
+  Cq_ = products.col(0);
+  Cv_ = products.col(1);
+  Ca_ = products.col(2);
 }
 
 void DampingForceHistory::add_effective_load(Eigen::VectorXd& r) const {
@@ -29,14 +30,19 @@ void DampingForceHistory::advance(const Eigen::VectorXd& rho, const Eigen::Vecto
   }
   const double a0 = newmark_.a0(), a1 = newmark_.a1();
   const double c_m = block_.c_mass, c_k = block_.c_stiffness;
-  const Eigen::VectorXd Mq = block_.M * q;
-  const Eigen::VectorXd Coq = other_product(q);
-  Eigen::VectorXd Cq_new = c_m * Mq + Coq;
-  if (c_k != 0.0) Cq_new += (c_k / (1.0 + a1 * c_k)) * (rho - (a0 + a1 * c_m) * Mq - a1 * Coq);
-  const Eigen::VectorXd Ca_new = a0 * (Cq_new - Cq_) - newmark_.a2() * Cv_ - newmark_.a3() * Ca_;
-  Cv_ += newmark_.a6() * Ca_ + newmark_.a7() * Ca_new;
-  Ca_ = Ca_new;
-  Cq_ = Cq_new;
+  const bool other = block_.C_other.nonZeros() > 0;
+  Mq_.noalias() = block_.M * q;
+  if (other) Coq_.noalias() = block_.C_other * q;
+  Cq_new_ = c_m * Mq_;
+  if (other) Cq_new_ += Coq_;
+  if (c_k != 0.0) {
+    if (other)
+      Cq_new_ += (c_k / (1.0 + a1 * c_k)) * (rho - (a0 + a1 * c_m) * Mq_ - a1 * Coq_);
+    else
+      Cq_new_ += (c_k / (1.0 + a1 * c_k)) * (rho - (a0 + a1 * c_m) * Mq_);
+  }
+  // C q'' and C q' follow C q by Newmark's corrector, being linear in q.
+  newmark_correct(newmark_, Cq_new_, Cq_, Cv_, Ca_);
 }
 
 Eigen::VectorXd structure_step_load(const std::vector<ActiveSpring>& springs,

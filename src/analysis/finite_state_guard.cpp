@@ -36,8 +36,12 @@ std::string FiniteStateGuard::describe_structure(const Eigen::VectorXd& q_b) con
 
 void FiniteStateGuard::check(long step, double time, const Eigen::VectorXd& q_b,
                              const Eigen::VectorXd& q_v) const {
-  const bool structure_ok = q_b.allFinite();
-  if (structure_ok && q_v.allFinite()) return;
+  // x * 0 is 0 for a finite x and nan for an infinite or nan one, so the sum
+  // is 0 exactly when every entry is finite: one vectorised pass, without
+  // the overflow a sum of squares could meet.
+  const auto finite = [](const Eigen::VectorXd& x) { return (x.array() * 0.0).sum() == 0.0; };
+  const bool structure_ok = finite(q_b);
+  if (structure_ok && finite(q_v)) return;
   const std::string where = !structure_ok ? "the structure at " + describe_structure(q_b)
                                           : fmt::format("the vehicle at its DOF {}",
                                                         static_cast<long>(*first_non_finite(q_v)));

@@ -332,20 +332,10 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
         for (std::size_t k = 0; k < springs.size(); ++k) springs[k].stiffness = spring_stiffness[k];
     }
     if (!vehicle_only) {
-      const Eigen::VectorXd a_b_new =
-          newmark.a0() * (q_b_new - q_b) - newmark.a2() * v_b - newmark.a3() * a_b;
-      v_b += newmark.a6() * a_b + newmark.a7() * a_b_new;
-      a_b = a_b_new;
-      q_b = q_b_new;
+      newmark_correct(newmark, q_b_new, q_b, v_b, a_b);
       damping_forces.advance(rho_b, q_b, v_b, a_b);
     }
-    if (nv > 0) {
-      const Eigen::VectorXd a_v_new =
-          newmark.a0() * (q_v_new - q_v) - newmark.a2() * v_v - newmark.a3() * a_v;
-      v_v += newmark.a6() * a_v + newmark.a7() * a_v_new;
-      a_v = a_v_new;
-      q_v = q_v_new;
-    }
+    if (nv > 0) newmark_correct(newmark, q_v_new, q_v, v_v, a_v);
     if (magnets) controllers.advance(springs, q_b, v_b, q_v, v_v);
   };
 

@@ -12,11 +12,11 @@
 // U^T y0 = W^T z, G = W^T W. The columns w_d = L^-1 P e_d of the DOF the
 // springs touch are sparse (the elimination tree's path from d to the root,
 // SparseCholesky::solve_lower_unit) and kept in a cache with the entries
-// (K^_b^-1)_ab = w_a . w_b between them, so a step costs the solve pair plus
-// work on the touched DOF only. K^_v is sparse (a chain of cars) and factored
-// sparse; K^_v^-1 a_i of a contact is kept while the contact stays on the
-// structure, so the vehicle costs one solve with its factor per step whatever
-// the number of cars.
+// (K^_b^-1)_ab = w_a . w_b between them; those between the DOF touched at a
+// step are gathered in one dense matrix carried from step to step, so a step
+// costs the solve pair plus work on the touched DOF only. K^_v is sparse (a chain of cars) and
+// factored sparse; K^_v^-1 a_i of a contact is kept while the contact stays on the structure, so
+// the vehicle costs one solve with its factor per step whatever the number of cars.
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -66,6 +66,7 @@ class FlexibilityCache {
   }
 
   const SparseCholesky::LowerColumn& column(int slot) const { return slots_[slot].column; }
+  int dof(int slot) const { return slots_[slot].dof; }
 
  private:
   struct Slot {
@@ -109,6 +110,46 @@ class FlexibilityCache {
   Eigen::Matrix<unsigned char, Eigen::Dynamic, Eigen::Dynamic> known_;
 };
 
+// F = (K^_b^-1)_TT between the DOF T touched at this step, as one compact
+// dense matrix. Between steps the trains move by a fraction of an element,
+// so T changes by a few DOF: the entries between DOF touched at the
+// previous step are copied over, and only the new DOF's rows are looked up
+// in the cache. Compact, F stays in the processor's cache during the step;
+// the cache's entries, indexed by slot, are scattered over megabytes.
+class TouchedFlexibility {
+ public:
+  void reset(int size) {
+    previous_of_dof_.assign(size, -1);
+    dofs_.clear();
+    F_.resize(0, 0);
+  }
+
+  // F over `slots` (this step's touched DOF, in the solver's order).
+  const Eigen::MatrixXd& update(const std::vector<int>& slots, FlexibilityCache& cache) {
+    const int n = static_cast<int>(slots.size());
+    std::vector<int> previous(n);
+    for (int a = 0; a < n; ++a) previous[a] = previous_of_dof_[cache.dof(slots[a])];
+    Eigen::MatrixXd F(n, n);
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a <= b; ++a)
+        F(a, b) = F(b, a) = previous[a] >= 0 && previous[b] >= 0 ? F_(previous[a], previous[b])
+                                                                 : cache.entry(slots[a], slots[b]);
+    for (int dof : dofs_) previous_of_dof_[dof] = -1;
+    dofs_.resize(n);
+    for (int a = 0; a < n; ++a) {
+      dofs_[a] = cache.dof(slots[a]);
+      previous_of_dof_[dofs_[a]] = a;
+    }
+    F_ = std::move(F);
+    return F_;
+  }
+
+ private:
+  std::vector<int> previous_of_dof_;  // DOF -> its index in F_, -1 if not touched
+  std::vector<int> dofs_;             // F_'s DOF
+  Eigen::MatrixXd F_;
+};
+
 class WoodburyCoupledSolver final : public CoupledSolver {
  public:
   WoodburyCoupledSolver(std::vector<int> reachable, std::shared_ptr<SharedStructureFactor> shared,
@@ -140,6 +181,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
     }
     size_ = block.size();
     cache_.reset(size_);
+    flexibility_.reset(size_);
     step_ = 0;
     vehicle_columns_.clear();
     // A structure without a vehicle (moving loads only) has nothing to factor.
@@ -171,6 +213,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
     // beam element's), or as dense products when the rows are long (modal
     // rows reach every mode), whichever is cheaper.
     const int touched = static_cast<int>(touched_.size());
+    const Eigen::MatrixXd& F = flexibility_.update(touched_, cache_);
     Eigen::VectorXd Wz(touched);
     for (int a = 0; a < touched; ++a) Wz(a) = cache_.column(touched_[a]).dot(z);
     Eigen::VectorXd k(m), Uy0(m);
@@ -192,18 +235,15 @@ class WoodburyCoupledSolver final : public CoupledSolver {
           double sum = 0;
           for (std::size_t e = 0; e < ri.index.size(); ++e)
             for (std::size_t f = 0; f < rj.index.size(); ++f)
-              sum += ri.value[e] * rj.value[f] *
-                     cache_.entry(touched_[local_[i][e]], touched_[local_[j][f]]);
+              sum += ri.value[e] * rj.value[f] * F(local_[i][e], local_[j][f]);
           G(i, j) = G(j, i) = sum;
         }
     } else {
-      Eigen::MatrixXd U = Eigen::MatrixXd::Zero(touched, m), F(touched, touched);
+      Eigen::MatrixXd U = Eigen::MatrixXd::Zero(touched, m);
       for (int i = 0; i < m; ++i) {
         const SparseRow& row = coupled_[i]->structure_row;
         for (std::size_t e = 0; e < row.index.size(); ++e) U(local_[i][e], i) += row.value[e];
       }
-      for (int b = 0; b < touched; ++b)
-        for (int a = 0; a <= b; ++a) F(a, b) = F(b, a) = cache_.entry(touched_[a], touched_[b]);
       G.noalias() = U.transpose() * (F * U);
     }
 
@@ -305,6 +345,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
   std::shared_ptr<SharedStructureFactor> shared_;
   SharedStructureFactor::Source source_;
   FlexibilityCache cache_;
+  TouchedFlexibility flexibility_;
   std::vector<int> touched_;             // cache slots of the DOF touched this step
   std::vector<std::vector<int>> local_;  // per coupled spring: its row's DOF among touched_
   std::vector<int> local_of_slot_;       // slot -> index in touched_ (-1 between steps)

@@ -305,7 +305,14 @@ SparseCholesky::LowerColumn SparseCholesky::solve_lower_unit(int dof) const {
   LowerColumn column;
   L.solve_lower_on_path(impl_->supernode_of[start], impl_->supernode_of, x, column.index);
   column.value.reserve(column.index.size());
-  for (int j : column.index) column.value.push_back(x(j));
+  for (std::size_t k = 0; k < column.index.size(); ++k) {
+    const int j = column.index[k];
+    column.value.push_back(x(j));
+    if (k > 0 && j == column.index[k - 1] + 1)
+      ++column.runs.back().length;
+    else
+      column.runs.push_back({static_cast<int>(k), j, 1});
+  }
   return column;
 }
 
@@ -313,23 +320,37 @@ SparseCholesky::LowerColumn SparseCholesky::solve_lower_unit(int dof) const {
 // the rest of the way to the root. The elimination tree is postordered
 // (common.postorder), so a subtree's columns come just before its root: the
 // shared part is the tail of both index lists, and what lies below it in
-// either list belongs to disjoint subtrees. The product is the sum over the
-// common tail, found from the end without a merge.
+// either list belongs to disjoint subtrees, so no entry below it matches
+// its counterpart at the same distance from the end. The length of the tail
+// is therefore found by bisection on that match, and the product is one
+// dense dot over the tails.
 double SparseCholesky::LowerColumn::dot(const LowerColumn& other) const {
-  double sum = 0;
-  std::size_t a = index.size(), b = other.index.size();
-  while (a > 0 && b > 0 && index[a - 1] == other.index[b - 1]) sum += value[--a] * other.value[--b];
-  return sum;
+  const std::size_t a = index.size(), b = other.index.size();
+  auto matches = [&](std::size_t p) { return index[a - p] == other.index[b - p]; };
+  std::size_t shared = 0, beyond = std::min(a, b) + 1;  // matches(shared), !matches(beyond)
+  while (beyond - shared > 1) {
+    const std::size_t mid = (shared + beyond) / 2;
+    (matches(mid) ? shared : beyond) = mid;
+  }
+  const auto tail = [&](const std::vector<double>& v, std::size_t n) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data() + n - shared,
+                                             static_cast<Eigen::Index>(shared));
+  };
+  return tail(value, a).dot(tail(other.value, b));
 }
 
 double SparseCholesky::LowerColumn::dot(const Eigen::VectorXd& y) const {
   double sum = 0;
-  for (std::size_t k = 0; k < index.size(); ++k) sum += value[k] * y(index[k]);
+  for (const Run& r : runs)
+    sum += Eigen::Map<const Eigen::VectorXd>(value.data() + r.position, r.length)
+               .dot(y.segment(r.first, r.length));
   return sum;
 }
 
 void SparseCholesky::LowerColumn::scatter(double factor, Eigen::VectorXd& y) const {
-  for (std::size_t k = 0; k < index.size(); ++k) y(index[k]) += factor * value[k];
+  for (const Run& r : runs)
+    y.segment(r.first, r.length) +=
+        factor * Eigen::Map<const Eigen::VectorXd>(value.data() + r.position, r.length);
 }
 
 }  // namespace guideway

@@ -44,11 +44,10 @@ class DampingForceHistory {
   static constexpr long kProductEvery = 8;
 
  private:
-  Eigen::VectorXd other_product(const Eigen::VectorXd& x) const;
-
   const StructureBlock& block_;
   NewmarkBeta newmark_;
   Eigen::VectorXd Cq_, Cv_, Ca_;
+  Eigen::VectorXd Mq_, Coq_, Cq_new_;  // a step's products, kept to spare allocations
   long steps_ = 0;
 };
 

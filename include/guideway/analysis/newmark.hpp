@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/Core>
+
 namespace guideway {
 
 struct NewmarkBeta {
@@ -31,5 +33,20 @@ struct NewmarkBeta {
     return NewmarkBeta{time_step, 0.5, 0.25};
   }
 };
+
+// The corrector in place, one pass over the four vectors (they are the
+// structure's, and each pass streams them through the processor's cache):
+//   a <- a0 (u_new - u) - a2 v - a3 a,  v <- v + a6 a_old + a7 a,  u <- u_new.
+inline void newmark_correct(const NewmarkBeta& newmark, const Eigen::VectorXd& u_new,
+                            Eigen::VectorXd& u, Eigen::VectorXd& v, Eigen::VectorXd& a) {
+  const double a0 = newmark.a0(), a2 = newmark.a2(), a3 = newmark.a3();
+  const double a6 = newmark.a6(), a7 = newmark.a7();
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    const double a_new = a0 * (u_new[i] - u[i]) - a2 * v[i] - a3 * a[i];
+    v[i] += a6 * a[i] + a7 * a_new;
+    a[i] = a_new;
+    u[i] = u_new[i];
+  }
+}
 
 }  // namespace guideway

@@ -47,6 +47,13 @@ class SparseCholesky {
   struct LowerColumn {
     std::vector<int> index;  // in the factor's order, ascending
     std::vector<double> value;
+    // The entries as runs of consecutive indices (a supernode's columns, or
+    // several supernodes' next to each other): value[position...] holds
+    // index first, first + 1, ..., first + length - 1.
+    struct Run {
+      int position, first, length;
+    };
+    std::vector<Run> runs;
     double dot(const LowerColumn& other) const;
     double dot(const Eigen::VectorXd& y) const;             // y in the factor's order
     void scatter(double factor, Eigen::VectorXd& y) const;  // y += factor * this
