@@ -37,6 +37,10 @@ void run_sweep(const SweepOptions& options) {
   if (!options.analysis.empty()) overrides.kind = parse_analysis_kind(options.analysis);
   if (!options.strategy.empty()) overrides.strategy = parse_strategy(options.strategy);
   overrides.limits = run_limits(options.limits, options.jobs);
+  // The sweep's table holds the analysis' peaks and DAF (the quasi-static
+  // comparison's, by superposition): the moving-load comparison of each run
+  // would be computed for nothing.
+  overrides.moving_load_comparison = false;
   const bool terminal = isatty(fileno(stderr));
   const auto progress = [&](int done, int total) {
     if (options.quiet) return;

@@ -286,14 +286,15 @@ CaseRun run_description(const RunSettings& settings, const StructureSetUp& struc
 // The chosen analysis, then the comparisons: moving-load beside an
 // interaction analysis, quasi-static for the DAF.
 void run_analyses(const DynamicProblem& problem, const RunSettings& settings,
-                  const RunOverrides& overrides, CaseRun& run) {
+                  const RunOverrides& overrides, const StructureSetUp& structure, CaseRun& run) {
   // The moving-load comparison steps with the same matrix K + a0 M + a1 C as
-  // the interaction: its factor is shared.
+  // the interaction, and so do the other runs on this set-up at the same time
+  // step: the factor is shared.
   TimeHistoryOptions primary = primary_options(settings, problem, overrides);
-  primary.structure_factor = std::make_shared<SharedStructureFactor>();
+  primary.structure_factor = structure.factors;
   run.primary = run_time_history(problem, primary);
   if (!overrides.compare) return;
-  if (settings.kind == AnalysisKind::interaction) {
+  if (settings.kind == AnalysisKind::interaction && overrides.moving_load_comparison) {
     const SolverStrategy strategy =
         settings.strategy == SolverStrategy::skyline ? SolverStrategy::direct : settings.strategy;
     TimeHistoryOptions moving_load;
@@ -398,7 +399,7 @@ CaseRun run_case(const CaseDefinition& the_case, const RunSettings& settings,
   // 5. What the run is, then its analyses.
   CaseRun run = run_description(settings, structure, trains, window, step, problem, probes);
   try {
-    run_analyses(problem, settings, overrides, run);
+    run_analyses(problem, settings, overrides, structure, run);
   } catch (const EmsStepStiffnessError& e) {
     the_case.vehicle->ems->place.fail(e.what(), e.hint());
   }

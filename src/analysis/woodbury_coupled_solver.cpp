@@ -167,18 +167,17 @@ class WoodburyCoupledSolver final : public CoupledSolver {
                double mass_factor, double damping_factor) override {
     source_.mass_factor = mass_factor;
     source_.damping_factor = damping_factor;
-    if (!shared_->ready || !(shared_->source == source_) ||
-        shared_->factor.rows() != block.size()) {
-      shared_->ready = false;
+    source_.rows = block.size();
+    factor_ = shared_->factor(source_, [&] {
       SparseMatrix effective = block.K + mass_factor * block.M + damping_factor * block.C;
       effective.makeCompressed();
-      if (const auto failed = shared_->factor.factorize(effective))
+      auto made = std::make_shared<SparseCholesky>();
+      if (const auto failed = made->factorize(effective))
         throw SingularBlockError(
             *failed, "direct: the structure's effective stiffness is singular at block DOF " +
                          std::to_string(*failed));
-      shared_->source = source_;
-      shared_->ready = true;
-    }
+      return std::shared_ptr<const SparseCholesky>(std::move(made));
+    });
     size_ = block.size();
     cache_.reset(size_);
     flexibility_.reset(size_);
@@ -341,8 +340,9 @@ class WoodburyCoupledSolver final : public CoupledSolver {
   int reachable_max_ = -1;
   int size_ = 0;
   long step_ = 0;
-  const SparseCholesky& factor() const { return shared_->factor; }
+  const SparseCholesky& factor() const { return *factor_; }
   std::shared_ptr<SharedStructureFactor> shared_;
+  std::shared_ptr<const SparseCholesky> factor_;
   SharedStructureFactor::Source source_;
   FlexibilityCache cache_;
   TouchedFlexibility flexibility_;

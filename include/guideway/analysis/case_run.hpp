@@ -29,6 +29,9 @@ struct RunOverrides {
   RunLimits limits;
   // Also run moving-load (beside interaction) and quasi-static (for DAF).
   bool compare = true;
+  // With compare: the moving-load comparison too (a sweep's table, of peaks
+  // and DAF, does not use it).
+  bool moving_load_comparison = true;
   // Keep about this many frames of the displacement field (0: none).
   int frame_count = 0;
   // Progress of the main analysis: (steps done, steps in all).

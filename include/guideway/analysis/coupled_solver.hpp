@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "guideway/analysis/active_springs.hpp"
+#include "guideway/analysis/shared_structure_factor.hpp"
 #include "guideway/analysis/structure_block.hpp"
 #include "guideway/solvers/sparse_cholesky.hpp"
 
@@ -49,27 +50,8 @@ class CoupledSolver {
   virtual std::string name() const = 0;
 };
 
-// The factor of K^_b = K_b + mass_factor M_b + damping_factor C_b, shared by
-// the direct solvers of analyses with the same block and step (an
-// interaction and its moving-load comparison): the first one factors it, the
-// next reuse it. `source` says what the block was built from (the caller's
-// choice: the structure, its damping and strategy); a solver given another
-// source or other factors factors again.
-struct SharedStructureFactor {
-  struct Source {
-    const void* structure = nullptr;
-    const void* modes = nullptr;  // the modal basis (modal strategy), else null
-    double alpha = 0, beta = 0, modal_damping_ratio = -1;
-    double mass_factor = 0, damping_factor = 0;
-    bool operator==(const Source&) const = default;
-  };
-  SparseCholesky factor;
-  Source source;
-  bool ready = false;
-};
-
 // `reachable` lists the structure-block DOF that any spring row can touch;
-// `shared` (may be null) a factor to reuse or to fill.
+// `shared` (may be null) the factors to reuse or to add to.
 std::unique_ptr<CoupledSolver> make_woodbury_solver(
     std::vector<int> reachable, std::shared_ptr<SharedStructureFactor> shared = nullptr,
     SharedStructureFactor::Source source = {});

@@ -21,7 +21,7 @@
 
 namespace guideway {
 
-struct SharedStructureFactor;  // coupled_solver.hpp
+class SharedStructureFactor;  // shared_structure_factor.hpp
 
 struct StructureProbe {
   std::string name;  // e.g. "deck.midspan.uz"
@@ -82,9 +82,10 @@ struct TimeHistoryOptions {
   bool record_contacts = true;
   // Called after every step with (steps done, steps in all); may be empty.
   std::function<void(long, long)> progress;
-  // The direct strategy's factor of the step matrix, to share with the next
-  // analysis of the same problem (the moving-load comparison of an
-  // interaction): filled by the first, reused by the next. May be empty.
+  // The direct strategy's factors of the step matrix, shared with the other
+  // analyses on the same structure (the moving-load comparison of an
+  // interaction, the other runs of a sweep): the first one to need a factor
+  // computes it, the next reuse it. May be empty.
   std::shared_ptr<SharedStructureFactor> structure_factor;
 };
 
