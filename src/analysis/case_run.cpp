@@ -307,7 +307,8 @@ void run_analyses(const DynamicProblem& problem, const RunSettings& settings,
   // The quasi-static comparison is linear in the loads: by superposition of
   // the probes' influence lines, not a solve per position.
   if (settings.kind != AnalysisKind::quasi_static)
-    run.quasi_static = quasi_static_by_superposition(problem, overrides.max_steps);
+    run.quasi_static =
+        quasi_static_by_superposition(problem, overrides.max_steps, structure.factors);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ SparseCholesky factor_structure(const DynamicProblem& problem, const SparseMatri
 
 }  // namespace
 
-TimeHistory quasi_static_by_superposition(const DynamicProblem& problem, long max_steps) {
+TimeHistory quasi_static_by_superposition(const DynamicProblem& problem, long max_steps,
+                                          const std::shared_ptr<SharedStructureFactor>& factors) {
   RunClock clock;
   if (!problem.system) throw std::logic_error("quasi_static_by_superposition: no structure");
   if (!(problem.dt > 0)) throw std::invalid_argument("time step must be positive");
@@ -33,7 +34,15 @@ TimeHistory quasi_static_by_superposition(const DynamicProblem& problem, long ma
       physical_structure_block(*problem.system, problem.rayleigh.alpha, problem.rayleigh.beta);
   const std::vector<TrainRun> trains = trains_for(problem, AnalysisKind::quasi_static);
   const SpringCollector collector(block, problem.lines, problem.tracks, problem.roughness, trains);
-  const SparseCholesky factor = factor_structure(problem, block.K);
+  SharedStructureFactor::Source source = structure_factor_source(problem, block);
+  source.rows = block.size();
+  const auto factorize = [&] {
+    return std::shared_ptr<const SparseCholesky>(
+        std::make_shared<SparseCholesky>(factor_structure(problem, block.K)));
+  };
+  const std::shared_ptr<const SparseCholesky> shared_factor =
+      factors ? factors->factor(source, factorize) : factorize();
+  const SparseCholesky& factor = *shared_factor;
 
   // The influence lines: column p of K^-1 [p_1^T ... p_n^T], the
   // displacement probes first, then the force probes' rows (force_recorder.hpp:

@@ -161,9 +161,15 @@ std::unique_ptr<CoupledSolver> make_solver(const DynamicProblem& problem,
                                            const TimeHistoryOptions& options,
                                            const StructureBlock& block) {
   if (options.strategy == SolverStrategy::skyline) return make_skyline_solver();
-  // What the block is built from (make_block): a shared factor of another
-  // structure, damping or basis is not reused. The step's factors are added
-  // by the solver.
+  return make_woodbury_solver(reachable_dofs(problem, block), options.structure_factor,
+                              structure_factor_source(problem, block));
+}
+
+}  // namespace
+
+// A shared factor of another structure, damping or basis is not reused.
+SharedStructureFactor::Source structure_factor_source(const DynamicProblem& problem,
+                                                      const StructureBlock& block) {
   SharedStructureFactor::Source source;
   source.structure = problem.system;
   source.modes = block.modes ? problem.modes : nullptr;
@@ -171,10 +177,8 @@ std::unique_ptr<CoupledSolver> make_solver(const DynamicProblem& problem,
   source.beta = problem.rayleigh.beta;
   source.modal_damping_ratio =
       block.modes && problem.modal_damping_ratio ? *problem.modal_damping_ratio : -1.0;
-  return make_woodbury_solver(reachable_dofs(problem, block), options.structure_factor, source);
+  return source;
 }
-
-}  // namespace
 
 TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOptions& options) {
   RunClock clock;
@@ -256,7 +260,10 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
   controllers.use_static_stiffness(springs);
   collector.loads(springs, P_b, P_v);
   if (dynamic) {
-    std::unique_ptr<CoupledSolver> initial = make_woodbury_solver(reachable_dofs(problem, block));
+    // K_b's factor, shared with the other analyses' static starts.
+    std::unique_ptr<CoupledSolver> initial =
+        make_woodbury_solver(reachable_dofs(problem, block), options.structure_factor,
+                             structure_factor_source(problem, block));
     try {
       initial->prepare(block, K_static + 1e-9 * M_v, 0.0, 0.0);
       initial->solve(springs, P_b, P_v, q_b, q_v);

@@ -1,5 +1,6 @@
 // The runs on one structure set-up share the direct strategy's factor of the
-// step matrix whenever their time step is the same (a sweep's speeds): the
+// step matrix whenever their time step is the same (a sweep's speeds), and
+// the factor of K of their static starts and quasi-static comparisons: each
 // factor is computed once, and the runs that reuse it give the very numbers
 // of runs that factor for themselves.
 #include <gtest/gtest.h>
@@ -32,8 +33,9 @@ TEST(SharedStructureFactor, RunsOnOneSetUpFactorOnceAndEqualRunsOnTheirOwn) {
   const StructureSetUp shared = set_up_structure(the_case, settings);
   const CaseRun first = run_case(the_case, settings, shared, at_speed(200));
   const CaseRun reusing = run_case(the_case, settings, shared, at_speed(300));
-  // Two interactions and their two moving-load comparisons, one factor.
-  EXPECT_EQ(shared.factors->factorizations(), 1);
+  // Two interactions and their moving-load comparisons step with one K^ and
+  // start, as the quasi-static comparisons do, from one K: two factors.
+  EXPECT_EQ(shared.factors->factorizations(), 2);
   ASSERT_TRUE(reusing.moving_load);
 
   const CaseRun alone = run_case(the_case, at_speed(300));
@@ -60,7 +62,7 @@ TEST(SharedStructureFactor, AnotherTimeStepGetsItsOwnFactor) {
   finer.time_step = 0.002;
   (void)run_case(the_case, settings, shared, at_speed(300));
   const CaseRun other = run_case(the_case, finer, shared, at_speed(300));
-  EXPECT_EQ(shared.factors->factorizations(), 2);
+  EXPECT_EQ(shared.factors->factorizations(), 3);  // two K^, one K
   EXPECT_DOUBLE_EQ(other.dt, 0.002);
   const CaseRun alone = run_case(the_case, finer, set_up_structure(the_case, finer), at_speed(300));
   expect_same_history(other.primary, alone.primary);

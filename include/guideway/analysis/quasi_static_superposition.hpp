@@ -13,7 +13,10 @@ namespace guideway {
 
 // Structure probes only (the channels of a quasi-static history); `max_steps`
 // as TimeHistoryOptions::max_steps. The final state is solved once, at the
-// last position.
-TimeHistory quasi_static_by_superposition(const DynamicProblem& problem, long max_steps = -1);
+// last position. `factors` (may be null): K's factor shared with the other
+// analyses on the structure (their static starts factor the same K).
+TimeHistory quasi_static_by_superposition(
+    const DynamicProblem& problem, long max_steps = -1,
+    const std::shared_ptr<SharedStructureFactor>& factors = nullptr);
 
 }  // namespace guideway

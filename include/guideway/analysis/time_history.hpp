@@ -15,13 +15,14 @@
 #include "guideway/analysis/analysis_kind.hpp"
 #include "guideway/analysis/force_probe.hpp"
 #include "guideway/analysis/newmark.hpp"
+#include "guideway/analysis/shared_structure_factor.hpp"
 #include "guideway/analysis/time_history_record.hpp"
 #include "guideway/assemble/assembler.hpp"
 #include "guideway/assemble/rayleigh.hpp"
 
 namespace guideway {
 
-class SharedStructureFactor;  // shared_structure_factor.hpp
+struct StructureBlock;  // structure_block.hpp
 
 struct StructureProbe {
   std::string name;  // e.g. "deck.midspan.uz"
@@ -90,6 +91,12 @@ struct TimeHistoryOptions {
 };
 
 TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOptions& options = {});
+
+// What a structure block of `problem` is built from, the key of its shared
+// factors (shared_structure_factor.hpp): the structure, its damping and, for
+// a modal block, the basis; the step's factors and the rows are the caller's.
+SharedStructureFactor::Source structure_factor_source(const DynamicProblem& problem,
+                                                      const StructureBlock& block);
 
 // The trains as an analysis kind sees them: for the moving-load and
 // quasi-static analyses only their static contact forces remain.
