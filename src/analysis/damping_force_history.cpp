@@ -36,10 +36,10 @@ void DampingForceHistory::advance(const Eigen::VectorXd& rho, const Eigen::Vecto
   Cq_new_ = c_m * Mq_;
   if (other) Cq_new_ += Coq_;
   if (c_k != 0.0) {
-    if (other)
-      Cq_new_ += (c_k / (1.0 + a1 * c_k)) * (rho - (a0 + a1 * c_m) * Mq_ - a1 * Coq_);
-    else
-      Cq_new_ += (c_k / (1.0 + a1 * c_k)) * (rho - (a0 + a1 * c_m) * Mq_);
+    // (1 + a1 c_k) K q = rho - (a0 + a1 c_m) M q - a1 C_other q.
+    Kq_ = rho - (a0 + a1 * c_m) * Mq_;
+    if (other) Kq_ -= a1 * Coq_;
+    Cq_new_ += (c_k / (1.0 + a1 * c_k)) * Kq_;
   }
   // C q'' and C q' follow C q by Newmark's corrector, being linear in q.
   newmark_correct(newmark_, Cq_new_, Cq_, Cv_, Ca_);

@@ -127,20 +127,21 @@ class TouchedFlexibility {
   // F over `slots` (this step's touched DOF, in the solver's order).
   const Eigen::MatrixXd& update(const std::vector<int>& slots, FlexibilityCache& cache) {
     const int n = static_cast<int>(slots.size());
-    std::vector<int> previous(n);
-    for (int a = 0; a < n; ++a) previous[a] = previous_of_dof_[cache.dof(slots[a])];
-    Eigen::MatrixXd F(n, n);
+    previous_.resize(n);
+    for (int a = 0; a < n; ++a) previous_[a] = previous_of_dof_[cache.dof(slots[a])];
+    next_.resize(n, n);
     for (int b = 0; b < n; ++b)
       for (int a = 0; a <= b; ++a)
-        F(a, b) = F(b, a) = previous[a] >= 0 && previous[b] >= 0 ? F_(previous[a], previous[b])
-                                                                 : cache.entry(slots[a], slots[b]);
+        next_(a, b) = next_(b, a) = previous_[a] >= 0 && previous_[b] >= 0
+                                        ? F_(previous_[a], previous_[b])
+                                        : cache.entry(slots[a], slots[b]);
     for (int dof : dofs_) previous_of_dof_[dof] = -1;
     dofs_.resize(n);
     for (int a = 0; a < n; ++a) {
       dofs_[a] = cache.dof(slots[a]);
       previous_of_dof_[dofs_[a]] = a;
     }
-    F_ = std::move(F);
+    F_.swap(next_);  // both keep their storage from step to step
     return F_;
   }
 
@@ -148,6 +149,8 @@ class TouchedFlexibility {
   std::vector<int> previous_of_dof_;  // DOF -> its index in F_, -1 if not touched
   std::vector<int> dofs_;             // F_'s DOF
   Eigen::MatrixXd F_;
+  std::vector<int> previous_;  // per DOF touched now: its index in F_, -1 if new
+  Eigen::MatrixXd next_;       // F being formed
 };
 
 class WoodburyCoupledSolver final : public CoupledSolver {
