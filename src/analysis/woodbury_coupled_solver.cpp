@@ -11,7 +11,7 @@
 // z = L^-1 P r_b, then x_b = P^T L^-T (z + W (c - w)) with W = L^-1 P U, and
 // U^T y0 = W^T z, G = W^T W. The columns w_d = L^-1 P e_d of the DOF the
 // springs touch are sparse (the elimination tree's path from d to the root,
-// SparseCholesky::solve_lower_unit) and kept in a cache with the entries
+// SparseCholesky::solve_lower_units) and kept in a cache with the entries
 // (K^_b^-1)_ab = w_a . w_b between them; those between the DOF touched at a
 // step are gathered in one dense matrix carried from step to step, so a step
 // costs the solve pair plus work on the touched DOF only. K^_v is sparse (a chain of cars) and
@@ -35,34 +35,48 @@ namespace {
 // longest ago (the trains have left them behind).
 class FlexibilityCache {
  public:
-  void reset(int size) {
+  // Room for `capacity` slots from the start, at most kMaxSlots: growing the
+  // entries' matrix would copy it.
+  void reset(int size, int capacity) {
     slot_of_.assign(size, -1);
     slots_.clear();
-    F_.resize(0, 0);
+    capacity = std::min(capacity, kMaxSlots);
+    F_.resize(capacity, capacity);
+    known_.setZero(capacity, capacity);
   }
 
-  // The slot of `dof`, its column solved (and its entries with every other
-  // cached DOF computed) on first use; `step` marks it in use.
-  int slot(int dof, long step, const SparseCholesky& factor) {
-    int s = slot_of_[dof];
-    if (s < 0) {
-      s = free_slot(step);
-      slots_[s] = {dof, factor.solve_lower_unit(dof), step};
-      slot_of_[dof] = s;
+  // Marks `dof` in use at `step`; false if it is not cached.
+  bool use(int dof, long step) {
+    const int s = slot_of_[dof];
+    if (s >= 0) slots_[s].last_used = step;
+    return s >= 0;
+  }
+
+  // Caches the DOF `missing`, in use at `step`, their columns solved in one
+  // pass along their paths (a train's magnets reach a node's DOF together).
+  // Their entries with the other cached DOF are computed on first use.
+  void add(const std::vector<int>& missing, long step, const SparseCholesky& factor) {
+    std::vector<SparseCholesky::LowerColumn> columns = factor.solve_lower_units(missing);
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+      const int s = free_slot(step);
+      slots_[s] = {missing[i], std::move(columns[i]), step};
+      slot_of_[missing[i]] = s;
       known_.col(s).setZero();
       known_.row(s).setZero();
     }
-    slots_[s].last_used = step;
-    return s;
   }
 
-  // (K^_b^-1)_ab for two cached slots, computed once per pair.
+  int slot(int dof) const { return slot_of_[dof]; }
+
+  // (K^_b^-1)_ab for two cached slots, computed once per pair. Read from
+  // column a: a row of entries is formed with a fixed, the other slots
+  // running down one column instead of across megabytes.
   double entry(int a, int b) {
-    if (!known_(a, b)) {
+    if (!known_(b, a)) {
       F_(a, b) = F_(b, a) = slots_[a].column.dot(slots_[b].column);
       known_(a, b) = known_(b, a) = 1;
     }
-    return F_(a, b);
+    return F_(b, a);
   }
 
   const SparseCholesky::LowerColumn& column(int slot) const { return slots_[slot].column; }
@@ -131,10 +145,20 @@ class TouchedFlexibility {
     for (int a = 0; a < n; ++a) previous_[a] = previous_of_dof_[cache.dof(slots[a])];
     next_.resize(n, n);
     for (int b = 0; b < n; ++b)
-      for (int a = 0; a <= b; ++a)
-        next_(a, b) = next_(b, a) = previous_[a] >= 0 && previous_[b] >= 0
-                                        ? F_(previous_[a], previous_[b])
-                                        : cache.entry(slots[a], slots[b]);
+      if (previous_[b] >= 0)
+        for (int a = 0; a <= b; ++a)
+          if (previous_[a] >= 0) next_(a, b) = next_(b, a) = F_(previous_[a], previous_[b]);
+    // A DOF that enters T (new, or touched again after a while) brings its
+    // row: each pair with another entering DOF once. By partner, so that a
+    // partner's column is read once for all the entering ones, which stay
+    // in the processor's cache.
+    entering_.clear();
+    for (int e = 0; e < n; ++e)
+      if (previous_[e] < 0) entering_.push_back(e);
+    for (int b = 0; b < n; ++b)
+      for (int e : entering_)
+        if (previous_[b] >= 0 || b >= e)
+          next_(e, b) = next_(b, e) = cache.entry(slots[e], slots[b]);
     for (int dof : dofs_) previous_of_dof_[dof] = -1;
     dofs_.resize(n);
     for (int a = 0; a < n; ++a) {
@@ -150,6 +174,7 @@ class TouchedFlexibility {
   std::vector<int> dofs_;             // F_'s DOF
   Eigen::MatrixXd F_;
   std::vector<int> previous_;  // per DOF touched now: its index in F_, -1 if new
+  std::vector<int> entering_;  // the DOF touched now and not at the previous step
   Eigen::MatrixXd next_;       // F being formed
 };
 
@@ -159,6 +184,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
                         SharedStructureFactor::Source source)
       : shared_(shared ? std::move(shared) : std::make_shared<SharedStructureFactor>()),
         source_(source) {
+    reachable_count_ = static_cast<int>(reachable.size());
     for (int dof : reachable) reachable_max_ = std::max(reachable_max_, dof);
     reachable_.assign(reachable_max_ + 1, false);
     for (int dof : reachable) reachable_[dof] = true;
@@ -182,7 +208,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
       return std::shared_ptr<const SparseCholesky>(std::move(made));
     });
     size_ = block.size();
-    cache_.reset(size_);
+    cache_.reset(size_, reachable_count_);
     flexibility_.reset(size_);
     step_ = 0;
     vehicle_columns_.clear();
@@ -287,15 +313,22 @@ class WoodburyCoupledSolver final : public CoupledSolver {
   // The cache slots of the DOF the coupled springs' structure rows touch
   // (touched_, each once), and for every row entry its index among them.
   void touch_slots() {
+    missing_.clear();
+    for (const ActiveSpring* spring : coupled_)
+      for (int dof : spring->structure_row.index) {
+        if (dof > reachable_max_ || !reachable_[dof])
+          throw std::logic_error("direct: a spring row touches a DOF outside the reachable set");
+        if (!cache_.use(dof, step_) &&
+            std::find(missing_.begin(), missing_.end(), dof) == missing_.end())
+          missing_.push_back(dof);
+      }
+    if (!missing_.empty()) cache_.add(missing_, step_, factor());
     touched_.clear();
     local_.resize(coupled_.size());
     for (std::size_t i = 0; i < coupled_.size(); ++i) {
-      const SparseRow& row = coupled_[i]->structure_row;
       local_[i].clear();
-      for (int dof : row.index) {
-        if (dof > reachable_max_ || !reachable_[dof])
-          throw std::logic_error("direct: a spring row touches a DOF outside the reachable set");
-        const int slot = cache_.slot(dof, step_, factor());
+      for (int dof : coupled_[i]->structure_row.index) {
+        const int slot = cache_.slot(dof);
         if (slot >= static_cast<int>(local_of_slot_.size())) local_of_slot_.resize(slot + 1, -1);
         if (local_of_slot_[slot] < 0) {
           local_of_slot_[slot] = static_cast<int>(touched_.size());
@@ -341,6 +374,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
 
   std::vector<bool> reachable_;
   int reachable_max_ = -1;
+  int reachable_count_ = 0;
   int size_ = 0;
   long step_ = 0;
   const SparseCholesky& factor() const { return *factor_; }
@@ -349,6 +383,7 @@ class WoodburyCoupledSolver final : public CoupledSolver {
   SharedStructureFactor::Source source_;
   FlexibilityCache cache_;
   TouchedFlexibility flexibility_;
+  std::vector<int> missing_;             // DOF touched this step and not cached
   std::vector<int> touched_;             // cache slots of the DOF touched this step
   std::vector<std::vector<int>> local_;  // per coupled spring: its row's DOF among touched_
   std::vector<int> local_of_slot_;       // slot -> index in touched_ (-1 between steps)

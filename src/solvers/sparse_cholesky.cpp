@@ -13,10 +13,12 @@ namespace guideway {
 struct SparseCholesky::Impl {
   cholmod_common common{};
   cholmod_factor* factor = nullptr;
-  // For solve_lower_unit, set by a successful factorize: where each DOF sits
-  // in the factor's order, and each column's supernode.
+  // For solve_lower_units, set by a successful factorize: where each DOF
+  // sits in the factor's order, each column's supernode, and each
+  // supernode's parent in the elimination tree (-1 at a root).
   std::vector<int> position;
   std::vector<int> supernode_of;
+  std::vector<int> parent;
   Impl() {
     cholmod_start(&common);
     common.print = 0;
@@ -24,6 +26,16 @@ struct SparseCholesky::Impl {
     common.quick_return_if_not_posdef = 1;
     common.supernodal = CHOLMOD_SUPERNODAL;
     common.postorder = 1;  // LowerColumn::dot relies on it
+    // AMD and CHOLMOD's nested dissection (METIS with constrained minimum
+    // degree), the ordering with the sparser factor kept. CHOLMOD's default
+    // tries METIS only when AMD's fill is high; on a long guideway nested
+    // dissection gives a factor about a fifth sparser than AMD's (seed
+    // example: 1.20 against 1.55 million entries) and a balanced elimination
+    // tree, whose paths from a DOF to the root - what solve_lower_units
+    // visits - hold a third of AMD's entries.
+    common.nmethods = 2;
+    common.method[0].ordering = CHOLMOD_AMD;
+    common.method[1].ordering = CHOLMOD_NESDIS;
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
@@ -114,8 +126,19 @@ std::optional<int> SparseCholesky::factorize(const Eigen::SparseMatrix<double>& 
   for (int j = 0; j < rows_; ++j) impl_->position[original_index(j)] = j;
   impl_->supernode_of.assign(rows_, -1);
   const int* super = static_cast<const int*>(impl_->factor->super);
-  for (int s = 0; s < static_cast<int>(impl_->factor->nsuper); ++s)
+  const int supernodes = static_cast<int>(impl_->factor->nsuper);
+  for (int s = 0; s < supernodes; ++s)
     for (int j = super[s]; j < super[s + 1]; ++j) impl_->supernode_of[j] = s;
+  // A supernode's parent holds its first row below the diagonal.
+  const int* pi = static_cast<const int*>(impl_->factor->pi);
+  const int* row = static_cast<const int*>(impl_->factor->s);
+  impl_->parent.assign(supernodes, -1);
+  for (int s = 0; s < supernodes; ++s) {
+    const int width = super[s + 1] - super[s];
+    const int* below = row + pi[s] + width;
+    const int* end = row + pi[s + 1];
+    if (below < end) impl_->parent[s] = impl_->supernode_of[*std::min_element(below, end)];
+  }
   factorized_ = true;
   return std::nullopt;
 }
@@ -185,28 +208,33 @@ class SupernodalFactor {
     }
   }
 
-  // x <- L^-1 x for an x that is zero outside supernode `s` and its
-  // ancestors: the supernodes on the path from s to the root, each one's
-  // parent being the supernode of its first row below the diagonal. Appends
-  // the columns of the visited supernodes to `columns` (ascending: a parent
-  // comes after its children in CHOLMOD's order).
-  void solve_lower_on_path(int s, const std::vector<int>& supernode_of, Eigen::VectorXd& x,
-                           std::vector<int>& columns) const {
-    Eigen::VectorXd work;
-    while (s >= 0) {
+  // X <- L^-1 X for right-hand sides that are zero outside `supernodes`, a
+  // set closed under parents (a union of paths to the root) in ascending
+  // order, so children come before their parents in CHOLMOD's order. X holds
+  // only those supernodes' rows, compactly: supernode s's columns from row
+  // offset[s] on. A supernode's rows below its diagonal lie in its
+  // ancestors, hence in the set.
+  void solve_lower_on_paths(const std::vector<int>& supernodes, const std::vector<int>& offset,
+                            const std::vector<int>& supernode_of, RowMatrix& X) const {
+    RowMatrix work;
+    for (int s : supernodes) {
       const auto [first, width, height] = shape(s);
       const Block L = block(s, height, width);
-      auto diagonal_rows = x.segment(first, width);
+      auto diagonal_rows = X.middleRows(offset[s], width);
       L.topRows(width).triangularView<Eigen::Lower>().solveInPlace(diagonal_rows);
-      for (int j = first; j < first + width; ++j) columns.push_back(j);
       const int below = height - width;
-      if (below == 0) break;
+      if (below == 0) continue;
       work.noalias() = L.bottomRows(below) * diagonal_rows;
       const int* rows = rows_ + pi_[s] + width;
-      for (int i = 0; i < below; ++i) x(rows[i]) -= work(i);
-      s = supernode_of[*std::min_element(rows, rows + below)];  // the parent
+      for (int i = 0; i < below; ++i) {
+        const int t = supernode_of[rows[i]];
+        X.row(offset[t] + rows[i] - super_[t]) -= work.row(i);
+      }
     }
   }
+
+  int first_column(int s) const { return super_[s]; }
+  int width(int s) const { return super_[s + 1] - super_[s]; }
 
   // Rows the work array needs: the largest below-diagonal part of a supernode.
   int work_rows() const {
@@ -295,25 +323,53 @@ Eigen::VectorXd SparseCholesky::solve_lower_transposed(const Eigen::VectorXd& y)
   return unpermute<Eigen::VectorXd>(impl_->factor, x);
 }
 
-SparseCholesky::LowerColumn SparseCholesky::solve_lower_unit(int dof) const {
+std::vector<SparseCholesky::LowerColumn> SparseCholesky::solve_lower_units(
+    const std::vector<int>& dofs) const {
   if (!factorized_) throw std::logic_error("SparseCholesky: solve before a successful factorize");
-  if (dof < 0 || dof >= rows_) throw std::invalid_argument("SparseCholesky: DOF out of range");
+  for (int dof : dofs)
+    if (dof < 0 || dof >= rows_) throw std::invalid_argument("SparseCholesky: DOF out of range");
   const SupernodalFactor L(impl_->factor);
-  const int start = impl_->position[dof];
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(rows_);
-  x(start) = 1.0;
-  LowerColumn column;
-  L.solve_lower_on_path(impl_->supernode_of[start], impl_->supernode_of, x, column.index);
-  column.value.reserve(column.index.size());
-  for (std::size_t k = 0; k < column.index.size(); ++k) {
-    const int j = column.index[k];
-    column.value.push_back(x(j));
-    if (k > 0 && j == column.index[k - 1] + 1)
-      ++column.runs.back().length;
-    else
-      column.runs.push_back({static_cast<int>(k), j, 1});
+  const std::vector<int>& parent = impl_->parent;
+  const std::vector<int>& supernode_of = impl_->supernode_of;
+  // The union of the DOF's paths, and its supernodes' rows in a compact block.
+  std::vector<int> offset(parent.size(), -1);
+  std::vector<int> supernodes;
+  for (int dof : dofs)
+    for (int s = supernode_of[impl_->position[dof]]; s >= 0 && offset[s] < 0; s = parent[s]) {
+      offset[s] = 0;
+      supernodes.push_back(s);
+    }
+  std::sort(supernodes.begin(), supernodes.end());
+  int rows = 0;
+  for (int s : supernodes) {
+    offset[s] = rows;
+    rows += L.width(s);
   }
-  return column;
+  const auto compact_row = [&](int j) {
+    const int s = supernode_of[j];
+    return offset[s] + j - L.first_column(s);
+  };
+  RowMatrix X = RowMatrix::Zero(rows, static_cast<Eigen::Index>(dofs.size()));
+  for (std::size_t i = 0; i < dofs.size(); ++i)
+    X(compact_row(impl_->position[dofs[i]]), static_cast<Eigen::Index>(i)) = 1.0;
+  L.solve_lower_on_paths(supernodes, offset, supernode_of, X);
+  // Each column keeps its own path's entries, in ascending order.
+  std::vector<LowerColumn> columns(dofs.size());
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    LowerColumn& column = columns[i];
+    for (int s = supernode_of[impl_->position[dofs[i]]]; s >= 0; s = parent[s]) {
+      const int first = L.first_column(s), width = L.width(s);
+      if (!column.runs.empty() && column.runs.back().first + column.runs.back().length == first)
+        column.runs.back().length += width;
+      else
+        column.runs.push_back({static_cast<int>(column.index.size()), first, width});
+      for (int j = first; j < first + width; ++j) {
+        column.index.push_back(j);
+        column.value.push_back(X(offset[s] + j - first, static_cast<Eigen::Index>(i)));
+      }
+    }
+  }
+  return columns;
 }
 
 // Two columns' paths join at the supernodes' nearest common ancestor and share

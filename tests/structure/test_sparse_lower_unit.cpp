@@ -1,10 +1,12 @@
-// SparseCholesky::solve_lower_unit, the sparse column L^-1 P e_d visited along
-// the elimination tree: against the dense inverse of the same matrix (a 3-D
-// 7-point Laplacian with a shifted diagonal, whose nested dissection gives
-// supernodes from one column to dense separators), K^-1_ab = w_a . w_b, and
-// against the whole forward solve solve_lower(e_d), entry by entry.
+// SparseCholesky::solve_lower_units, the sparse columns L^-1 P e_d visited
+// along the elimination tree, several at once: against the dense inverse of
+// the same matrix (a 3-D 7-point Laplacian with a shifted diagonal, whose
+// nested dissection gives supernodes from one column to dense separators),
+// K^-1_ab = w_a . w_b, and against the whole forward solve solve_lower(e_d),
+// entry by entry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -41,12 +43,14 @@ TEST(SparseLowerUnit, ColumnsGiveTheInverseAndMatchTheWholeForwardSolve) {
   SparseCholesky factor;
   ASSERT_FALSE(factor.factorize(A).has_value());
   const Eigen::MatrixXd inverse = Eigen::MatrixXd(A).inverse();
+  // DOF on paths that share supernodes, and ones in disjoint subtrees.
   const std::vector<int> dofs{0, 1, 40, 364, 365, 500, 728};
-  std::vector<SparseCholesky::LowerColumn> columns;
+  const std::vector<SparseCholesky::LowerColumn> columns = factor.solve_lower_units(dofs);
+  ASSERT_EQ(columns.size(), dofs.size());
   std::size_t stored = 0;
-  for (int d : dofs) {
-    columns.push_back(factor.solve_lower_unit(d));
-    const SparseCholesky::LowerColumn& w = columns.back();
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    const int d = dofs[i];
+    const SparseCholesky::LowerColumn& w = columns[i];
     stored += w.index.size();
     EXPECT_TRUE(std::is_sorted(w.index.begin(), w.index.end()));
     // Every entry of the whole forward solve outside the path is zero.
@@ -55,6 +59,11 @@ TEST(SparseLowerUnit, ColumnsGiveTheInverseAndMatchTheWholeForwardSolve) {
     w.scatter(1.0, sparse);
     EXPECT_LE((full - sparse).cwiseAbs().maxCoeff(), 1e-15 * full.cwiseAbs().maxCoeff()) << d;
     EXPECT_NEAR(w.dot(full), full.squaredNorm(), 1e-14 * full.squaredNorm());
+    // Solved alone, the column has the same path and the same entries.
+    const SparseCholesky::LowerColumn alone = factor.solve_lower_units({d}).front();
+    EXPECT_EQ(alone.index, w.index) << d;
+    for (std::size_t k = 0; k < w.value.size(); ++k)
+      EXPECT_NEAR(alone.value[k], w.value[k], 1e-15 * full.cwiseAbs().maxCoeff()) << d;
   }
   // The path is a small part of the column: the point of the method.
   EXPECT_LT(stored, dofs.size() * A.rows() / 2);
@@ -74,8 +83,9 @@ TEST(SparseLowerUnit, PathProductsOfManyPairsGiveTheInverse) {
   SparseCholesky factor;
   ASSERT_FALSE(factor.factorize(A).has_value());
   const Eigen::MatrixXd inverse = Eigen::MatrixXd(A).inverse();
-  std::vector<SparseCholesky::LowerColumn> columns;
-  for (int d = 0; d < A.rows(); d += 8) columns.push_back(factor.solve_lower_unit(d));
+  std::vector<int> dofs;
+  for (int d = 0; d < A.rows(); d += 8) dofs.push_back(d);
+  const std::vector<SparseCholesky::LowerColumn> columns = factor.solve_lower_units(dofs);
   const double scale = inverse.cwiseAbs().maxCoeff();
   for (std::size_t a = 0; a < columns.size(); ++a)
     for (std::size_t b = 0; b < columns.size(); ++b)

@@ -58,7 +58,10 @@ class SparseCholesky {
     double dot(const Eigen::VectorXd& y) const;             // y in the factor's order
     void scatter(double factor, Eigen::VectorXd& y) const;  // y += factor * this
   };
-  LowerColumn solve_lower_unit(int dof) const;
+  // The columns of several DOF at once: the supernodes on the union of their
+  // paths are read once for all of them, as a block of right-hand sides
+  // (DOF near each other share most of their paths).
+  std::vector<LowerColumn> solve_lower_units(const std::vector<int>& dofs) const;
 
   int rows() const { return rows_; }
   bool factorized() const { return factorized_; }
