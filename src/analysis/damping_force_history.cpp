@@ -24,10 +24,6 @@ void DampingForceHistory::add_effective_load(Eigen::VectorXd& r) const {
 
 void DampingForceHistory::advance(const Eigen::VectorXd& rho, const Eigen::VectorXd& q,
                                   const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
-  if (++steps_ % kProductEvery == 0) {
-    start(q, v, a);
-    return;
-  }
   const double a0 = newmark_.a0(), a1 = newmark_.a1();
   const double c_m = block_.c_mass, c_k = block_.c_stiffness;
   const bool other = block_.C_other.nonZeros() > 0;
@@ -40,6 +36,18 @@ void DampingForceHistory::advance(const Eigen::VectorXd& rho, const Eigen::Vecto
     Kq_ = rho - (a0 + a1 * c_m) * Mq_;
     if (other) Kq_ -= a1 * Coq_;
     Cq_new_ += (c_k / (1.0 + a1 * c_k)) * Kq_;
+  }
+  if (++steps_ % kProductEvery == 0) {
+    // C q comes from this step's solve and carries no error from the last;
+    // C q' and C q'' are formed anew, in one pass over C.
+    using TwoColumns = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+    TwoColumns state(v.size(), 2);
+    state << v, a;
+    const TwoColumns products = block_.C * state;
+    Cq_.swap(Cq_new_);
+    Cv_ = products.col(0);
+    Ca_ = products.col(1);
+    return;
   }
   // C q'' and C q' follow C q by Newmark's corrector, being linear in q.
   newmark_correct(newmark_, Cq_new_, Cq_, Cv_, Ca_);

@@ -30,17 +30,18 @@ class DampingForceHistory {
   // r += C (a1 q + a4 q' + a5 q''), the damping part of the effective load.
   void add_effective_load(Eigen::VectorXd& r) const;
   // The step solved K^ q = rho and Newmark's corrector gave v and a: carry
-  // the products to the new state, or form them anew every kProductEvery
-  // steps.
+  // the products to the new state, C q' and C q'' formed anew every
+  // kProductEvery steps.
   void advance(const Eigen::VectorXd& rho, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                const Eigen::VectorXd& a);
 
-  // The carried products differ from the formed ones by round-off, which the
-  // corrector neither damps nor amplifies (its spurious root is -1), so it
-  // would add up over a long run. Formed every 8th step, the structure's
-  // accelerations of skyline and direct agree to 8e-10 of their peak on the
-  // damped-contact test beam (5e-10 with a product every step, 2e-9 carried
-  // through the whole run); displacements to 2e-11 either way.
+  // The carried C q' and C q'' differ from the formed ones by round-off,
+  // which the corrector neither damps nor amplifies (its spurious root is
+  // -1), so it would add up over a long run; C q is formed from each step's
+  // solve and does not drift. With C q' and C q'' formed every 8th step, the
+  // structure's accelerations of skyline and direct agree to 6.1e-10 of
+  // their peak on the damped-contact test beam (7.1e-10 with all three
+  // formed) and its displacements to 1.5e-11.
   static constexpr long kProductEvery = 8;
 
  private:
