@@ -48,7 +48,7 @@ class DampingForceHistory {
   const StructureBlock& block_;
   NewmarkBeta newmark_;
   Eigen::VectorXd Cq_, Cv_, Ca_;
-  Eigen::VectorXd Mq_, Coq_, Kq_, Cq_new_;  // a step's products, kept to spare allocations
+  Eigen::VectorXd Mq_, Coq_, Cq_new_;  // a step's products, kept to spare allocations
   long steps_ = 0;
 };
 
