@@ -29,6 +29,7 @@
 #include "guideway/analysis/structure_set_up.hpp"
 #include "guideway/input/case_file.hpp"
 #include "guideway/solvers/sparse_cholesky.hpp"
+#include "one_blas_thread.hpp"
 
 namespace {
 
@@ -107,6 +108,7 @@ void print_pair(const std::string& what, const Clock& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  run_blas_as_the_program_does();
   const long skyline_steps = argc > 1 ? std::atol(argv[1]) : 3;
   // Box girder under a moving force.
   {

@@ -13,6 +13,7 @@
 
 #include "guideway/analysis/case_run.hpp"
 #include "guideway/input/case_file.hpp"
+#include "one_blas_thread.hpp"
 
 namespace {
 
@@ -25,6 +26,7 @@ double peak_memory_mib() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  run_blas_as_the_program_does();
   using namespace guideway;
   const std::string path =
       argc > 1 ? argv[1] : GUIDEWAY_SOURCE_DIR "/examples/yamanashi_mlx01.toml";

@@ -20,6 +20,7 @@
 
 #include "guideway/analysis/case_run.hpp"
 #include "guideway/input/case_file.hpp"
+#include "one_blas_thread.hpp"
 
 namespace {
 
@@ -52,6 +53,7 @@ std::string seed_example_with_cars(int cars) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  run_blas_as_the_program_does();
   using namespace guideway;
   const long window_steps = argc > 1 ? std::atol(argv[1]) : 200;
   std::vector<int> trains;
