@@ -4,21 +4,40 @@
 
 namespace guideway {
 
+EmsMagnetColumns ems_magnet_columns(const EmsMagnetHistories& h) {
+  EmsMagnetColumns columns;
+  for (const std::string& name : h.names)
+    for (const auto& [quantity, unit] :
+         {std::pair{"gap_change", "mm"}, {"current", "a"}, {"voltage", "v"}, {"force", "kn"}}) {
+      columns.names.push_back(name + "." + quantity);
+      columns.units.push_back(unit);
+    }
+  return columns;
+}
+
+std::vector<double> ems_magnet_row(const EmsMagnetHistories& h, std::size_t k) {
+  std::vector<double> row;
+  row.reserve(4 * h.names.size());
+  for (std::size_t j = 0; j < h.names.size(); ++j) {
+    row.push_back(1e3 * h.gap_change(k, j));
+    row.push_back(h.points[j].current_a + h.current(k, j));
+    row.push_back(h.voltage(k, j));
+    row.push_back(1e-3 * h.force(k, j));
+  }
+  return row;
+}
+
 void write_ems_magnets_csv(const ResultsFolder& folder, const EmsMagnetHistories& h,
                            const std::string& file) {
+  const EmsMagnetColumns magnets = ems_magnet_columns(h);
   std::vector<std::string> columns = {"time_s"};
-  for (const std::string& name : h.names)
-    for (const char* q : {"gap_change_mm", "current_a", "voltage_v", "force_kn"})
-      columns.push_back(name + "." + q);
+  for (std::size_t c = 0; c < magnets.names.size(); ++c)
+    columns.push_back(magnets.names[c] + "_" + magnets.units[c]);
   CsvTable table(folder.file(file), columns);
   for (std::size_t k = 0; k < h.time.size(); ++k) {
     std::vector<double> row = {h.time[k]};
-    for (std::size_t j = 0; j < h.names.size(); ++j) {
-      row.push_back(1e3 * h.gap_change(k, j));
-      row.push_back(h.points[j].current_a + h.current(k, j));
-      row.push_back(h.voltage(k, j));
-      row.push_back(1e-3 * h.force(k, j));
-    }
+    const std::vector<double> values = ems_magnet_row(h, k);
+    row.insert(row.end(), values.begin(), values.end());
     table.row(row);
   }
   table.close();

@@ -1,5 +1,6 @@
 #include "guideway/io/results_hdf5.hpp"
 
+#include "guideway/io/ems_run_results.hpp"
 #include "guideway/io/hdf5_file.hpp"
 
 namespace guideway {
@@ -69,6 +70,15 @@ Table scm_table(const TimeHistory& history) {
   return table;
 }
 
+// As ems_magnets.csv (and ems_guidance_magnets.csv).
+Table ems_table(const std::string& group, const EmsMagnetHistories& h) {
+  const EmsMagnetColumns columns = ems_magnet_columns(h);
+  Table table{group, columns.names, columns.units, {}};
+  for (std::size_t k = 0; k < h.time.size(); ++k)
+    table.columns_of_rows.push_back(ems_magnet_row(h, k));
+  return table;
+}
+
 }  // namespace
 
 void write_run_hdf5(const std::filesystem::path& path, const CaseRun& run) {
@@ -85,6 +95,13 @@ void write_run_hdf5(const std::filesystem::path& path, const CaseRun& run) {
       write_table(file, *history, force_table(std::string("history_forces") + suffix, *history));
   }
   if (!run.primary.contacts.empty()) write_table(file, run.primary, scm_table(run.primary));
+  if (run.ems && !run.primary.magnets.empty()) {
+    write_table(file, run.primary,
+                ems_table("ems_magnets", ems_magnet_histories(run.primary, *run.ems)));
+    if (run.ems->guidance)
+      write_table(file, run.primary,
+                  ems_table("ems_guidance_magnets", ems_guidance_histories(run.primary, *run.ems)));
+  }
   file.close();
 }
 

@@ -36,11 +36,39 @@ def rounded(values, digits):
     return [float(f"{v:.{digits}g}") for v in values]
 
 
+# An EMS vehicle's levitation and guidance magnets, as ems_magnets.csv and
+# ems_guidance_magnets.csv hold them.
+EMS_TABLES = {
+    "ems_magnets": "ems_magnets.csv",
+    "ems_guidance_magnets": "ems_guidance_magnets.csv",
+}
+
+
+@pytest.fixture(scope="module")
+def ems_hdf5_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hdf5_ems") / "ems"
+    run_cli("run", SOURCE / "examples" / "ems_shanghai_girder.toml", "--steps", STEPS, "--out", out,
+            "--no-plots", "--quiet", "--frames", "0", "--format", "hdf5")
+    return out
+
+
 @pytest.mark.parametrize("group", sorted(TABLES))
 def test_every_history_is_the_csv_one(hdf5_run, group):
-    header, rows = read_csv(hdf5_run / TABLES[group])
+    assert_table_is_the_csv(hdf5_run, group, TABLES[group])
+
+
+@pytest.mark.parametrize("group", sorted(EMS_TABLES))
+def test_every_ems_magnet_history_is_the_csv_one(ems_hdf5_run, group):
+    assert_table_is_the_csv(ems_hdf5_run, group, EMS_TABLES[group], digits=10)
+    with h5py.File(ems_hdf5_run / "history.h5", "r") as f:
+        assert set(EMS_TABLES) <= set(f)
+        assert set(f[group]["values"].attrs["units"]) == {"mm", "a", "v", "kn"}
+
+
+def assert_table_is_the_csv(run, group, csv, digits=6):
+    header, rows = read_csv(run / csv)
     columns = np.array(rows).T
-    with h5py.File(hdf5_run / "history.h5", "r") as f:
+    with h5py.File(run / "history.h5", "r") as f:
         time, values = f[group]["time"], f[group]["values"]
         assert time.attrs["units"] == "s"
         assert list(values.attrs["columns"]) == header[1:]
@@ -50,7 +78,7 @@ def test_every_history_is_the_csv_one(hdf5_run, group):
         assert rounded(time[:], 10) == list(columns[0])
         data = values[:]
     for c in range(data.shape[1]):
-        assert rounded(data[:, c], 6) == list(columns[c + 1]), header[c + 1]
+        assert rounded(data[:, c], digits) == list(columns[c + 1]), header[c + 1]
 
 
 def test_units_name_what_the_columns_are(hdf5_run):

@@ -12,6 +12,15 @@
 
 namespace guideway {
 
+// The magnets' table, as both ems_magnets.csv and history.h5 hold it: per
+// magnet its gap change (mm), current (A), voltage (V) and force toward its
+// rail (kN) - the columns' names, their units, and step k's values.
+struct EmsMagnetColumns {
+  std::vector<std::string> names, units;
+};
+EmsMagnetColumns ems_magnet_columns(const EmsMagnetHistories& histories);
+std::vector<double> ems_magnet_row(const EmsMagnetHistories& histories, std::size_t k);
+
 void write_ems_magnets_csv(const ResultsFolder& folder, const EmsMagnetHistories& histories,
                            const std::string& file = "ems_magnets.csv");
 nlohmann::json ems_summary_json(const EmsMagnetHistories& histories, const EmsSuspension& ems);
