@@ -130,11 +130,11 @@ void SpringCollector::loads(const std::vector<ActiveSpring>& springs, Eigen::Vec
 }
 
 void SpringCollector::add_damping_terms(const std::vector<ActiveSpring>& springs,
-                                        const Eigen::VectorXd& h_b, const Eigen::VectorXd& h_v,
+                                        const VelocityHistory& h_b, const Eigen::VectorXd& h_v,
                                         Eigen::VectorXd& r_b, Eigen::VectorXd& r_v) const {
   for (const ActiveSpring& s : springs) {
     if (s.damping == 0.0) continue;
-    const double structure_history = s.structure_row.dot(h_b);  // n h_b (0 off the structure)
+    const double structure_history = h_b.along(s.structure_row);  // n h_b (0 off the structure)
     // Vehicle side: -c a^T n q'_b + c a^T G' moved to the right-hand side.
     if (s.vehicle_row && s.vehicle_row->size() > 0)
       scatter_vehicle(*s.vehicle_row, s.vehicle_offset,

@@ -65,17 +65,16 @@ void DampingForceHistory::advance(const Eigen::VectorXd& rho, const Eigen::Vecto
   newmark_correct(newmark_, Cq_new_, Cq_, Cv_, Ca_);
 }
 
-Eigen::VectorXd structure_step_load(const std::vector<ActiveSpring>& springs,
-                                    const Eigen::VectorXd& r_b, const Eigen::VectorXd& x_b,
-                                    const Eigen::VectorXd& x_v) {
-  Eigen::VectorXd rho = r_b;
+void structure_step_load(const std::vector<ActiveSpring>& springs, const Eigen::VectorXd& r_b,
+                         const Eigen::VectorXd& x_b, const Eigen::VectorXd& x_v,
+                         Eigen::VectorXd& rho) {
+  rho = r_b;
   for (const ActiveSpring& s : springs) {
     if (s.structure_row.empty() || s.stiffness == 0.0) continue;
     const double force = s.stiffness * (s.structure_row.dot(x_b) - s.vehicle_displacement(x_v));
     for (std::size_t e = 0; e < s.structure_row.index.size(); ++e)
       rho(s.structure_row.index[e]) -= force * s.structure_row.value[e];
   }
-  return rho;
 }
 
 }  // namespace guideway

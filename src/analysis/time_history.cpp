@@ -292,7 +292,7 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
   // One Newmark-beta step to time t, average acceleration (seed §5; Bathe
   // Table 9.3). On the approach, while no spring reaches the structure and
   // the structure is still at rest, only the vehicle block is solved.
-  Eigen::VectorXd r_b, r_v, q_b_new, q_v_new, h_b, h_v, rho_b;
+  Eigen::VectorXd r_b, r_v, q_b_new, q_v_new, h_v, rho_b;
   std::vector<double> spring_stiffness;  // k of each spring while k + a1 c is solved
   std::optional<Eigen::SimplicialLLT<VehicleMatrix>> approach_matrix;
   if (approach_steps > 0) approach_matrix.emplace(K_v + newmark.a0() * M_v + newmark.a1() * C_v);
@@ -314,10 +314,10 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
     if (dashpots) {
       // The dashpots (docs/theory/interaction.md §3.1): their history and
       // roughness-rate terms on the right, a1 c beside k in the step matrix.
-      h_b = newmark.a1() * q_b + newmark.a4() * v_b + newmark.a5() * a_b;
       h_v = newmark.a1() * q_v + newmark.a4() * v_v + newmark.a5() * a_v;
       if (vehicle_only) r_b.setZero(block.size());
-      collector.add_damping_terms(springs, h_b, h_v, r_b, r_v);
+      collector.add_damping_terms(
+          springs, {q_b, v_b, a_b, newmark.a1(), newmark.a4(), newmark.a5()}, h_v, r_b, r_v);
     }
     if (vehicle_only) {
       q_b_new = q_b;
@@ -334,7 +334,7 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
         }
       }
       solve(springs, r_b, r_v, q_b_new, q_v_new);
-      rho_b = structure_step_load(springs, r_b, q_b_new, q_v_new);
+      structure_step_load(springs, r_b, q_b_new, q_v_new, rho_b);
       if (dashpots)
         for (std::size_t k = 0; k < springs.size(); ++k) springs[k].stiffness = spring_stiffness[k];
     }

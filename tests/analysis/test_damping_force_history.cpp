@@ -140,7 +140,8 @@ TEST(DampingForceHistory, CarriedDampingForcesEqualTheProductsWithC) {
       advance(*x, x_b, x_v);
       if (x == &carried) {
         // K^_b x_b by the springs' forces, against the product itself.
-        const Eigen::VectorXd rho = structure_step_load({spring}, r_b, x_b, x_v);
+        Eigen::VectorXd rho;
+        structure_step_load({spring}, r_b, x_b, x_v, rho);
         ASSERT_LE((rho - c.K_hat * x_b).norm(), 1e-11 * (c.K_hat * x_b).norm()) << step;
         history.advance(rho, x->q, x->v, x->a);
       }

@@ -13,6 +13,7 @@
 
 #include "guideway/analysis/line_locator.hpp"
 #include "guideway/analysis/moving_train.hpp"
+#include "guideway/analysis/sparse_row.hpp"
 #include "guideway/analysis/structure_block.hpp"
 #include "guideway/track/spectral_profile.hpp"
 
@@ -84,6 +85,24 @@ struct ActiveSpring {
                        const Eigen::VectorXd& v_b, const Eigen::VectorXd& v_v) const;
 };
 
+// h = a1 q + a4 q' + a5 q'' of a block's state, the velocity history of a
+// Newmark step (q'_new = a1 q_new - h), formed only along the rows that read
+// it: a dashpot's row touches a few DOF of the structure's thousands.
+struct VelocityHistory {
+  const Eigen::VectorXd& q;
+  const Eigen::VectorXd& v;
+  const Eigen::VectorXd& a;
+  double a1, a4, a5;
+  double along(const SparseRow& row) const {
+    double sum = 0;
+    for (std::size_t e = 0; e < row.index.size(); ++e) {
+      const int i = row.index[e];
+      sum += row.value[e] * (a1 * q(i) + a4 * v(i) + a5 * a(i));
+    }
+    return sum;
+  }
+};
+
 class SpringCollector {
  public:
   SpringCollector(const StructureBlock& block, const std::vector<LineLocator>& lines,
@@ -100,7 +119,7 @@ class SpringCollector {
   // a1 q_new - h): r_v += c (G' - n h_b) a^T and r_b += c (n h_b - a h_v -
   // G') n^T. Their a1 c share of the matrix goes in with the stiffness
   // (k + a1 c) and in C_v (c a^T a) - docs/theory/interaction.md §3.1.
-  void add_damping_terms(const std::vector<ActiveSpring>& springs, const Eigen::VectorXd& h_b,
+  void add_damping_terms(const std::vector<ActiveSpring>& springs, const VelocityHistory& h_b,
                          const Eigen::VectorXd& h_v, Eigen::VectorXd& r_b,
                          Eigen::VectorXd& r_v) const;
   int vehicle_dof_count() const { return vehicle_dofs_; }

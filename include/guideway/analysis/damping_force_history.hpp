@@ -56,8 +56,9 @@ class DampingForceHistory {
 // side r_b less the coupled springs' forces on it, the springs' step
 // stiffness k being what the solve used,
 //   K^_b x_b = r_b - sum_i k_i n_i^T (n_i x_b - sign_i a_i x_v).
-Eigen::VectorXd structure_step_load(const std::vector<ActiveSpring>& springs,
-                                    const Eigen::VectorXd& r_b, const Eigen::VectorXd& x_b,
-                                    const Eigen::VectorXd& x_v);
+// Written into rho, whose storage is kept from step to step.
+void structure_step_load(const std::vector<ActiveSpring>& springs, const Eigen::VectorXd& r_b,
+                         const Eigen::VectorXd& x_b, const Eigen::VectorXd& x_v,
+                         Eigen::VectorXd& rho);
 
 }  // namespace guideway
