@@ -28,8 +28,8 @@
 #include "guideway/analysis/structure_block.hpp"
 #include "guideway/analysis/structure_set_up.hpp"
 #include "guideway/input/case_file.hpp"
+#include "guideway/solvers/blas_threads.hpp"
 #include "guideway/solvers/sparse_cholesky.hpp"
-#include "one_blas_thread.hpp"
 
 namespace {
 
@@ -108,7 +108,7 @@ void print_pair(const std::string& what, const Clock& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  run_blas_as_the_program_does();
+  guideway::run_blas_on_one_thread_unless_asked();
   const long skyline_steps = argc > 1 ? std::atol(argv[1]) : 3;
   // Box girder under a moving force.
   {

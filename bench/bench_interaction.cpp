@@ -13,7 +13,7 @@
 
 #include "guideway/analysis/case_run.hpp"
 #include "guideway/input/case_file.hpp"
-#include "one_blas_thread.hpp"
+#include "guideway/solvers/blas_threads.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ double peak_memory_mib() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  run_blas_as_the_program_does();
+  guideway::run_blas_on_one_thread_unless_asked();
   using namespace guideway;
   const std::string path =
       argc > 1 ? argv[1] : GUIDEWAY_SOURCE_DIR "/examples/yamanashi_mlx01.toml";

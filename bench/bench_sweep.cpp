@@ -18,7 +18,7 @@
 #include "guideway/analysis/speed_sweep.hpp"
 #include "guideway/input/case_file.hpp"
 #include "guideway/results/sweep_table.hpp"
-#include "one_blas_thread.hpp"
+#include "guideway/solvers/blas_threads.hpp"
 
 namespace {
 
@@ -59,7 +59,7 @@ void print_differences(const SweepTable& direct, const SweepTable& modal) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  run_blas_as_the_program_does();
+  guideway::run_blas_on_one_thread_unless_asked();
   const std::vector<double> speeds = parse_speed_list(argc > 1 ? argv[1] : "100:600:10");
   const int jobs = argc > 2 ? std::atoi(argv[2]) : 2;
   const double cutoff_hz = argc > 3 ? std::atof(argv[3]) : 50.0;

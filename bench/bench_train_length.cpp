@@ -20,7 +20,7 @@
 
 #include "guideway/analysis/case_run.hpp"
 #include "guideway/input/case_file.hpp"
-#include "one_blas_thread.hpp"
+#include "guideway/solvers/blas_threads.hpp"
 
 namespace {
 
@@ -53,7 +53,7 @@ std::string seed_example_with_cars(int cars) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  run_blas_as_the_program_does();
+  guideway::run_blas_on_one_thread_unless_asked();
   using namespace guideway;
   const long window_steps = argc > 1 ? std::atol(argv[1]) : 200;
   std::vector<int> trains;

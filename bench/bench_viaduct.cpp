@@ -23,7 +23,7 @@
 #include "cpu_wall_clock.hpp"
 #include "guideway/analysis/case_run.hpp"
 #include "guideway/input/case_file.hpp"
-#include "one_blas_thread.hpp"
+#include "guideway/solvers/blas_threads.hpp"
 
 namespace {
 
@@ -76,7 +76,7 @@ Figures timed(const CaseFile& case_file, SolverStrategy strategy, long steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  run_blas_as_the_program_does();
+  guideway::run_blas_on_one_thread_unless_asked();
   const long steps = argc > 1 ? std::atol(argv[1]) : 200;
   std::vector<int> spans;
   for (int a = 2; a < argc; ++a) spans.push_back(std::atoi(argv[a]));

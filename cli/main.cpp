@@ -1,22 +1,15 @@
 // guideway: finite element dynamic analysis of maglev guideways under a
 // passing maglev train. This file only wires the subcommands together.
-#include <cstdlib>
 #include <exception>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-
-// OpenBLAS's own threads (CHOLMOD's supernodal kernels) fight each other
-// when two sweep workers call it at once - a sweep with --jobs 2 spent most of
-// its time spinning in OpenBLAS locks - and give little on the guideway's
-// supernodes even for one run. The program runs BLAS on one thread unless the
-// user sets OPENBLAS_NUM_THREADS. Weak, so another BLAS links too.
-extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+#include "guideway/solvers/blas_threads.hpp"
 
 int main(int argc, char** argv) {
-  if (openblas_set_num_threads && !std::getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
+  guideway::run_blas_on_one_thread_unless_asked();
   CLI::App app{"guideway " GUIDEWAY_VERSION
                " - 3-D finite element dynamics of maglev guideways under a passing train"};
   app.require_subcommand(1);

@@ -2,20 +2,14 @@
 // guideway, python/guideway/, is its interface; docs/python.md).
 #include <pybind11/pybind11.h>
 
-#include <cstdlib>
-
 #include "bindings.hpp"
 #include "guideway/analysis/static_analysis.hpp"
 #include "guideway/base/input_error.hpp"
-
-// One BLAS thread, as the command-line program (cli/main.cpp): CHOLMOD's
-// factors are then the same to the last bit as the program's, and a sweep's
-// workers do not oversubscribe the cores. OPENBLAS_NUM_THREADS overrides it.
-extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+#include "guideway/solvers/blas_threads.hpp"
 
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
-  if (openblas_set_num_threads && !std::getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
+  guideway::run_blas_on_one_thread_unless_asked();  // as the program (solvers/blas_threads.hpp)
   m.doc() = "The guideway C++ library (use the package guideway, not this module).";
   m.attr("__version__") = GUIDEWAY_VERSION;
   // Errors in the input: file:line: key: problem (hint), as the program prints them.

@@ -34,8 +34,7 @@ TimeHistory quasi_static_by_superposition(const DynamicProblem& problem, long ma
       physical_structure_block(*problem.system, problem.rayleigh.alpha, problem.rayleigh.beta);
   const std::vector<TrainRun> trains = trains_for(problem, AnalysisKind::quasi_static);
   const SpringCollector collector(block, problem.lines, problem.tracks, problem.roughness, trains);
-  SharedStructureFactor::Source source = structure_factor_source(problem, block);
-  source.rows = block.size();
+  const SharedStructureFactor::Source source = structure_factor_source(problem, block);
   const auto factorize = [&] {
     return std::shared_ptr<const SparseCholesky>(
         std::make_shared<SparseCholesky>(factor_structure(problem, block.K)));

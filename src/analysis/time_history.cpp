@@ -177,6 +177,7 @@ SharedStructureFactor::Source structure_factor_source(const DynamicProblem& prob
   source.beta = problem.rayleigh.beta;
   source.modal_damping_ratio =
       block.modes && problem.modal_damping_ratio ? *problem.modal_damping_ratio : -1.0;
+  source.rows = block.size();
   return source;
 }
 

@@ -21,6 +21,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "guideway/analysis/coupled_solver.hpp"
@@ -194,9 +195,10 @@ class WoodburyCoupledSolver final : public CoupledSolver {
 
   void prepare(const StructureBlock& block, const SparseMatrix& vehicle_effective,
                double mass_factor, double damping_factor) override {
+    if (source_.rows != block.size())
+      throw std::logic_error("direct: the shared factor's source is of another block");
     source_.mass_factor = mass_factor;
     source_.damping_factor = damping_factor;
-    source_.rows = block.size();
     factor_ = shared_->factor(source_, [&] {
       SparseMatrix effective = block.K + mass_factor * block.M + damping_factor * block.C;
       effective.makeCompressed();

@@ -51,10 +51,11 @@ class CoupledSolver {
 };
 
 // `reachable` lists the structure-block DOF that any spring row can touch;
-// `shared` (may be null) the factors to reuse or to add to.
-std::unique_ptr<CoupledSolver> make_woodbury_solver(
-    std::vector<int> reachable, std::shared_ptr<SharedStructureFactor> shared = nullptr,
-    SharedStructureFactor::Source source = {});
+// `shared` (may be null) the factors to reuse or to add to; `source` what the
+// block to be prepared is built from (structure_factor_source).
+std::unique_ptr<CoupledSolver> make_woodbury_solver(std::vector<int> reachable,
+                                                    std::shared_ptr<SharedStructureFactor> shared,
+                                                    SharedStructureFactor::Source source);
 std::unique_ptr<CoupledSolver> make_skyline_solver();
 
 }  // namespace guideway

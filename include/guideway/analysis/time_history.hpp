@@ -94,7 +94,8 @@ TimeHistory run_time_history(const DynamicProblem& problem, const TimeHistoryOpt
 
 // What a structure block of `problem` is built from, the key of its shared
 // factors (shared_structure_factor.hpp): the structure, its damping and, for
-// a modal block, the basis; the step's factors and the rows are the caller's.
+// a modal block, the basis, and the block's rows; the step's factors are the
+// caller's.
 SharedStructureFactor::Source structure_factor_source(const DynamicProblem& problem,
                                                       const StructureBlock& block);
 
